@@ -1,42 +1,21 @@
 // Model compositions of Table I (architecture.md). standardSPH: conservative pressure gradient,
 // no diffusion; deltaSPH: + delta density diffusion; deltaStarSPH: shifting with the ALE terms,
-// adaptive diffusion, hybrid pressure gradient. Each with the viscous term the scene needs.
+// adaptive diffusion, hybrid pressure gradient; riemannSPH and rhodSPH in riemannModels.cpp.
+// Each with the viscous term the scene needs.
 #include "models/modelRegistry.hpp"
 
 #include "core/error.hpp"
 #include "models/lesSettings.hpp"
+#include "models/riemannModels.hpp"
 #include "models/schemeSettings.hpp"
+#include "models/shiftingSettingsReader.hpp"
+#include "models/withViscosity.hpp"
 #include "terms/aleTerms.hpp"
 #include "terms/continuity.hpp"
 #include "terms/densityDiffusion.hpp"
 #include "terms/pressureGradient.hpp"
-#include "terms/viscousForce.hpp"
 
 namespace sph {
-
-namespace {
-
-// Appends the viscous term the scene needs: laminar + LES eddy viscosity when `les` is on,
-// laminar when nu > 0, none for an inviscid fluid without LES.
-template <int D, class... Terms>
-std::unique_ptr<ModelBase<D>> withViscosity(const std::string& name, const FluidProperties<D>& fluid,
-                                            const LesSettings& les, const ModelContext& c, Terms... terms)
-{
-    if (les.enabled) {
-        auto model = std::make_unique<Model<D, Terms..., EddyViscousForce<D>>>(
-            name, terms..., EddyViscousForce<D>(fluid.nu, fluid.rho0));
-        const double l = les.lengthOverDx * c.dx;
-        model->constants().eddyViscosityScale2 = (les.Cs * l) * (les.Cs * l);
-        return model;
-    }
-    if (fluid.nu > 0.0) {
-        return std::make_unique<Model<D, Terms..., LaminarViscousForce<D>>>(
-            name, terms..., LaminarViscousForce<D>(fluid.nu, fluid.rho0));
-    }
-    return std::make_unique<Model<D, Terms...>>(name, terms...);
-}
-
-} // namespace
 
 template <int D>
 std::unique_ptr<ModelBase<D>> makeModel(const Dictionary& schemes, const FluidProperties<D>& fluid,
@@ -61,14 +40,7 @@ std::unique_ptr<ModelBase<D>> makeModel(const Dictionary& schemes, const FluidPr
     if (name == "deltaStarSPH") {
         // Table I: PST + adaptive (LES) delta diffusion on continuity + hybrid pressure gradient,
         // in the quasi-Lagrangian form (ALE terms).
-        ShiftingSettings shifting;
-        if (schemes.found("shifting")) {
-            const Dictionary& d = schemes.subDict("shifting");
-            d.checkKnownKeys({"R", "n", "lengthOverH"});
-            shifting.R = d.getOrDefault<double>("R", shifting.R);
-            shifting.n = d.getOrDefault<double>("n", shifting.n);
-            shifting.lengthOverH = d.getOrDefault<double>("lengthOverH", shifting.lengthOverH);
-        }
+        const ShiftingSettings shifting = readShiftingSettings(schemes);
         auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{},
                                       HybridPressureGradient<D>{}, AdaptiveDensityDiffusion<D>{},
                                       AleMomentum<D>(fluid.rho0));
@@ -77,8 +49,9 @@ std::unique_ptr<ModelBase<D>> makeModel(const Dictionary& schemes, const FluidPr
         model->constants().shifting = shifting;
         return model;
     }
+    if (name == "riemannSPH" || name == "rhodSPH") return makeRiemannModel<D>(name, schemes, fluid, les, c);
     throw Error(schemes.file() + ": model '" + name +
-                "' is not available in this version (available: standardSPH deltaSPH deltaStarSPH)");
+                "' is not available in this version (available: standardSPH deltaSPH riemannSPH rhodSPH deltaStarSPH)");
 }
 
 template std::unique_ptr<ModelBase<2>> makeModel<2>(const Dictionary&, const FluidProperties<2>&, const ModelContext&);

@@ -1,0 +1,35 @@
+// The Riemann-SPH settings of system/sphSchemes (numerics.md section 7, docs/theory.md):
+// riemann { limiter vanLeer; lowDissipation off; eta 3; }, read for riemannSPH and rhodSPH only.
+#pragma once
+#include "dictionary/dictionary.hpp"
+#include "terms/riemannFluxes.hpp"
+
+#include <string>
+#include <vector>
+
+namespace sph {
+
+enum class RiemannLimiter { none, minmod, vanLeer, vanAlbada };
+
+// The readings of the low-dissipation switch on the velocity jump of p* (riemannFluxes.hpp,
+// DissipationSwitch): off (beta = 1), compression (on: dissipation only when a pair approaches,
+// the Zhang-Hu-Adams reading of jax_sph and SPHinXsys), expansion (only when it separates).
+enum class LowDissipation { off, compression, expansion };
+
+struct RiemannSettings {
+    RiemannLimiter limiter = RiemannLimiter::vanLeer;
+    LowDissipation lowDissipation = LowDissipation::off;
+    double eta = 3.0;
+
+    // The switch constants for the speed of sound c0.
+    [[nodiscard]] DissipationSwitch dissipationSwitch(double c0) const;
+};
+
+[[nodiscard]] const std::vector<std::string>& riemannLimiterNames();      // none minmod vanLeer vanAlbada
+[[nodiscard]] const std::vector<std::string>& lowDissipationNames();     // off on compression expansion
+
+// Reads and checks the `riemann` sub-dictionary of `schemes` (all keys optional, unknown keys
+// and words rejected with the file, line and valid choices).
+[[nodiscard]] RiemannSettings readRiemannSettings(const Dictionary& schemes);
+
+} // namespace sph

@@ -1,0 +1,269 @@
+// Physics tests of riemannSPH and rhodSPH with FluidSolver: exact conservation in a periodic box,
+// a still-water tank that must stay still, the models selected from system/sphSchemes in 2D and 3D,
+// and the messages for a bad `riemann` entry.
+#include "core/error.hpp"
+#include "models/modelRegistry.hpp"
+#include "solverCase.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+using sph::Kind;
+using sph::Vec;
+
+namespace {
+
+struct CaseText {
+    std::string setup, physical, schemes;
+    double cfl = 1.0;
+};
+
+template <int D, class Edit> sph::FluidSolver<D> makeSolver(const CaseText& c, Edit&& edit)
+{
+    return sphTest::solverFromText<D>(c.setup, c.physical, c.schemes, c.cfl, 0.0, std::forward<Edit>(edit));
+}
+
+template <int D> sph::FluidSolver<D> makeSolver(const CaseText& c)
+{
+    return makeSolver<D>(c, [](sph::ParticleSet<D>&) {});
+}
+
+template <int D> Vec<D> momentum(const sph::ParticleSet<D>& p)
+{
+    Vec<D> P = Vec<D>::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::fluid) P += p.mass[i] * p.velocity[i];
+    return P;
+}
+
+template <int D> double fastest(const sph::ParticleSet<D>& p)
+{
+    double u = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::fluid) u = std::max(u, p.velocity[i].norm());
+    return u;
+}
+
+// A random velocity field around a drift and a 0.5 % density perturbation (fixed seed).
+template <int D> void randomState(sph::ParticleSet<D>& p)
+{
+    std::mt19937 rng(2024u);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (int a = 0; a < D; ++a) p.velocity[i][a] = (a == 0 ? 0.03 : -0.02) + 0.1 * uniform(rng);
+        p.density[i] = 1000.0 * (1.0 + 0.005 * uniform(rng));
+    }
+}
+
+const std::string periodicBox2D = "dimension 2; dx 0.05; domain { min (0 0); max (1 1); } periodic (x y);"
+                                  "regions { all { shape box; min (0 0); max (1 1); } }";
+
+sph::Dictionary schemesText(const std::string& text) { return sph::parseDictionary(text, "system/sphSchemes"); }
+
+} // namespace
+
+TEST_CASE("riemannSPH conserves mass and momentum to round-off in a periodic box (limiter none and vanLeer)",
+          "[riemann][physics][conservation]")
+{
+    for (const char* limiter : {"none", "vanLeer"}) {
+        for (const char* sw : {"off", "compression"}) {
+            CaseText c;
+            c.setup = periodicBox2D;
+            c.physical = "rho0 1000; nu 1e-2; g (0 0); c0 10;";
+            c.schemes = std::string("model riemannSPH; hdx 2; riemann { limiter ") + limiter + "; lowDissipation " + sw +
+                        "; }";
+            auto solver = makeSolver<2>(c, randomState<2>);
+            const sph::ParticleSet<2> start = solver.particles();
+            REQUIRE(start.count(Kind::wall) == 0);
+            const Vec<2> P0 = momentum(start);
+            double scale = 0.0, mass0 = 0.0;
+            for (std::size_t i = 0; i < start.size(); ++i) {
+                scale += start.mass[i] * start.velocity[i].norm();
+                mass0 += start.mass[i];
+            }
+            for (int step = 0; step < 50; ++step) (void)solver.advance(1e9);
+            const sph::ParticleSet<2>& end = solver.particles();
+            const double drift = (momentum(end) - P0).norm() / scale;
+            std::vector<std::size_t> at(end.size());
+            for (std::size_t i = 0; i < end.size(); ++i) at[std::size_t(end.id[i])] = i;
+            double largestChange = 0.0, mass = 0.0;
+            for (std::size_t i = 0; i < start.size(); ++i) {
+                largestChange =
+                    std::max(largestChange, (end.velocity[at[std::size_t(start.id[i])]] - start.velocity[i]).norm());
+                mass += end.mass[i];
+                CHECK(end.mass[i] == start.mass[std::size_t(end.id[i])]);
+            }
+            std::printf("[riemann momentum] limiter %s switch %s: |P-P0|/sum m|u| = %.3e, largest |du| = %.3e m/s\n",
+                        limiter, sw, drift, largestChange);
+            INFO("limiter " << limiter << ", switch " << sw << ": drift " << drift << ", largest |du| " << largestChange);
+            // As tests/solver/conservationTests.cpp: antisymmetric pair forces -> round-off only.
+            CHECK(drift < 1e-12);
+            CHECK(largestChange > 1e-2);
+            CHECK(mass == Approx(mass0).epsilon(1e-15));
+        }
+    }
+}
+
+namespace {
+
+struct TankResult {
+    double time = 0.0, peakU = 0.0, settledU = 0.0, rms = 0.0, bottomError = 0.0, lowest = 0.0, highest = 0.0;
+    std::size_t lost = 0;
+};
+
+// tutorials/hydrostatic2D coarsened to H/dx = 10 (as tests/solver/conservationTests.cpp): H = 1 m,
+// tank 2 m x 1.5 m, c0 = 10 sqrt(g H); `steps` steps of cfl h / c0.
+TankResult stillTank(const std::string& schemes, int steps)
+{
+    const double H = 1.0, g = 9.81, rho0 = 1000.0, dx = 0.1;
+    CaseText c;
+    c.setup = "dimension 2; dx 0.1; domain { min (0 0); max (2 1.5); } walls { layers auto; }"
+              "regions { water { shape box; min (0 0); max (2 1); pressure hydrostatic; } }";
+    c.physical = "rho0 1000; nu 1e-6; g (0 -9.81); c0 31.3;";
+    c.schemes = schemes;
+    auto solver = makeSolver<2>(c);
+    const std::size_t fluid0 = solver.fluidCount();
+    const int settledFrom = steps - steps / 5;
+    TankResult r;
+    for (int step = 0; step < steps; ++step) {
+        (void)solver.advance(1e9);
+        const double u = fastest(solver.particles());
+        r.peakU = std::max(r.peakU, u);
+        if (step >= settledFrom) r.settledU = std::max(r.settledU, u);
+    }
+    solver.refreshDerivedFields();
+    const sph::ParticleSet<2>& p = solver.particles();
+    double sum2 = 0.0, bottom = 0.0;
+    int n = 0, nBottom = 0;
+    r.lowest = 1e9;
+    r.highest = -1e9;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != Kind::fluid) continue;
+        const double y = p.position[i][1];
+        r.lowest = std::min(r.lowest, y);
+        r.highest = std::max(r.highest, y);
+        const double e = (p.pressure[i] - rho0 * g * (H - y)) / (rho0 * g * H);
+        sum2 += e * e;
+        ++n;
+        if (y < dx) {
+            bottom += p.pressure[i];
+            ++nBottom;
+        }
+    }
+    r.rms = std::sqrt(sum2 / n);
+    r.bottomError = std::abs(bottom / nBottom - rho0 * g * (H - 0.5 * dx)) / (rho0 * g * H);
+    r.time = solver.time();
+    r.lost = fluid0 - solver.fluidCount();
+    const double uRef = std::sqrt(g * H);
+    r.peakU /= uRef;
+    r.settledU /= uRef;
+    std::printf("[riemann tank] %s: %d steps, t = %.2f s: peak max|u| = %.4f sqrt(gH), settled %.4f sqrt(gH), rms(p - "
+                "rho g (H - y)) = %.4f rho g H, bottom row error %.4f, y in [%.3f, %.3f]\n",
+                schemes.c_str(), steps, r.time, r.peakU, r.settledU, r.rms, r.bottomError, r.lowest, r.highest);
+    return r;
+}
+
+// Bounds from the physics at H/dx = 10, as tests/solver/conservationTests.cpp argues them: a
+// particle unsupported over dx/2 reaches 0.32 sqrt(gH); the start-up imbalance of the top layer
+// moves particles at a fraction of that (peak < 0.1 sqrt(gH)), and once the transient is damped
+// (the last fifth of the run) below 0.05 sqrt(gH); pressure within 5 % of rho g H.
+void checkStill(const TankResult& r)
+{
+    CHECK(r.time > 3.0);
+    CHECK(r.lost == 0);
+    CHECK(r.peakU < 0.1);
+    CHECK(r.settledU < 0.05);
+    CHECK(r.rms < 0.05);
+    CHECK(r.bottomError < 0.05);
+    CHECK(r.lowest > 0.0);
+    CHECK(r.highest < 1.0 + 0.05);
+}
+
+} // namespace
+
+TEST_CASE("riemannSPH still-water tank stays still over 3000 steps (H/dx = 10, vanLeer, switch off)",
+          "[riemann][physics][hydrostatic]")
+{
+    checkStill(stillTank("model riemannSPH; hdx 2; riemann { limiter vanLeer; lowDissipation off; }", 3000));
+}
+
+TEST_CASE("riemannSPH still-water tank stays still with the first-order scheme (limiter none)",
+          "[riemann][physics][hydrostatic]")
+{
+    checkStill(stillTank("model riemannSPH; hdx 2; riemann { limiter none; }", 3000));
+}
+
+TEST_CASE("rhodSPH still-water tank stays still over 3000 steps (H/dx = 10, vanLeer)",
+          "[riemann][physics][hydrostatic][rhod]")
+{
+    checkStill(stillTank("model rhodSPH; hdx 2; riemann { limiter vanLeer; }", 3000));
+}
+
+TEST_CASE("model riemannSPH / rhodSPH from system/sphSchemes run a few steps in 2D and 3D", "[riemann][physics][select]")
+{
+    for (const char* model : {"riemannSPH", "rhodSPH"}) {
+        for (const char* limiter : {"none", "minmod", "vanLeer", "vanAlbada"}) {
+            CaseText c;
+            c.setup = "dimension 2; dx 0.1; domain { min (0 0); max (1 1); } walls { layers auto; }"
+                      "regions { water { shape box; min (0 0); max (1 0.5); pressure hydrostatic; } }";
+            c.physical = "rho0 1000; nu 1e-6; g (0 -9.81); c0 22;";
+            c.schemes = std::string("model ") + model + "; riemann { limiter " + limiter + "; }";
+            auto solver = makeSolver<2>(c);
+            CHECK(solver.model().name() == model);
+            for (int step = 0; step < 10; ++step) (void)solver.advance(1e9);
+            CHECK(solver.time() > 0.0);
+            CHECK(fastest(solver.particles()) < 0.5);
+        }
+        CaseText c;
+        c.setup = "dimension 3; dx 0.1; domain { min (0 0 0); max (0.6 0.6 0.6); } walls { layers auto; }"
+                  "regions { water { shape box; min (0 0 0); max (0.6 0.6 0.3); pressure hydrostatic; } }";
+        c.physical = "rho0 1000; nu 1e-6; g (0 0 -9.81); c0 17;";
+        c.schemes = std::string("model ") + model + "; les { Cs 0.12; }";
+        auto solver = makeSolver<3>(c);
+        CHECK(solver.model().name() == model);
+        for (int step = 0; step < 5; ++step) (void)solver.advance(1e9);
+        CHECK(solver.time() > 0.0);
+        CHECK(fastest(solver.particles()) < 0.5);
+    }
+}
+
+TEST_CASE("a bad riemann entry is one clear message naming the file and the valid choices", "[riemann][settings]")
+{
+    const auto fluid = sph::readFluidProperties<2>(
+        sph::parseDictionary("rho0 1000; nu 0; g (0 -9.81); c0 20;", "constant/physicalProperties"));
+    const sph::ModelContext context{0.2, 0.1};
+    auto message = [&](const std::string& text) -> std::string {
+        try {
+            (void)sph::makeModel<2>(schemesText(text), fluid, context);
+        } catch (const sph::Error& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    const std::string bad = message("model riemannSPH;\nriemann\n{\n    limiter superbee;\n}\n");
+    INFO(bad);
+    CHECK(bad.find("system/sphSchemes") != std::string::npos);
+    CHECK(bad.find("line 4") != std::string::npos);
+    CHECK(bad.find("'superbee'") != std::string::npos);
+    for (const char* valid : {"none", "minmod", "vanLeer", "vanAlbada"}) CHECK(bad.find(valid) != std::string::npos);
+    CHECK(bad.find('\n') == std::string::npos);
+
+    const std::string typo = message("model rhodSPH; riemann { limitr vanLeer; }");
+    INFO(typo);
+    CHECK(typo.find("system/sphSchemes") != std::string::npos);
+    CHECK(typo.find("limitr") != std::string::npos);
+    CHECK(typo.find("limiter") != std::string::npos);
+
+    const std::string sw = message("model riemannSPH; riemann { lowDissipation maybe; }");
+    INFO(sw);
+    CHECK(sw.find("system/sphSchemes") != std::string::npos);
+    CHECK(sw.find("compression") != std::string::npos);
+
+    CHECK(message("model riemannSPH; riemann { eta -1; }").find("non-negative") != std::string::npos);
+    CHECK(message("model riemannSPH; riemann { limiter vanAlbada; lowDissipation on; eta 2; }") == "no error");
+    CHECK(message("model rhodSPH;") == "no error");
+}
