@@ -40,9 +40,9 @@ RiemannSettings readRiemannSettings(const Dictionary& schemes)
     }
     if (d.found("lowDissipation")) {
         const std::string word = d.getChoice("lowDissipation", lowDissipationNames(), "lowDissipation reading");
-        s.lowDissipation = word == "off"         ? LowDissipation::off
-                           : word == "expansion" ? LowDissipation::expansion
-                                                 : LowDissipation::compression;   // on | compression
+        s.lowDissipation = word == "off"           ? LowDissipation::off
+                           : word == "compression" ? LowDissipation::compression
+                                                   : LowDissipation::expansion;   // on | expansion
     }
     s.eta = d.getOrDefault<double>("eta", s.eta);
     if (s.eta < 0.0) d.fail(d.entry("eta").line, "'eta' must be non-negative");

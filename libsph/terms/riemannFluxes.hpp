@@ -74,7 +74,7 @@ private:
 // beta_ij = min(1, floor + eta max(sign (U_L - U_R), 0) / c0), U_L - U_R > 0 when the pair approaches.
 //   off:         floor 1            -> beta = 1 (the classical acoustic solver)
 //   compression: floor 0, sign +1   -> Zhang-Hu-Adams as read by jax_sph and SPHinXsys' InterfaceState
-//   expansion:   floor 0, sign -1   -> the other reading (SPHinXsys' DissipativePJump out of context)
+//   expansion:   floor 0, sign -1   -> SPHinXsys' DissipativePJump (the default, docs/theory.md)
 // Branch-free in the pair: the reading is three constants chosen once.
 struct DissipationSwitch {
     double floor = 1.0;

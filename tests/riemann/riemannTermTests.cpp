@@ -4,6 +4,7 @@
 // reconstruction (no diffusion of a linear field), the conservation and the sign of the powers.
 #include "../deltaStar/deltaStarScene.hpp"
 
+#include "models/riemannSettings.hpp"
 #include "terms/continuity.hpp"
 #include "terms/pressureGradient.hpp"
 #include "terms/riemannFluxes.hpp"
@@ -327,4 +328,30 @@ TEST_CASE("Theta^rho with wall particles: a hydrostatic (linear) pressure contin
     REQUIRE(nearWall > 20);
     CHECK(worst < 1e-9 * first);
     CHECK(first > 1e-3);
+}
+
+TEST_CASE("riemann settings: defaults vanLeer + expansion switch with eta 3; the words map to the switch constants",
+          "[riemann][settings]")
+{
+    const auto read = [](const std::string& text) {
+        return sph::readRiemannSettings(sph::parseDictionary(text, "system/sphSchemes"));
+    };
+    const sph::RiemannSettings d = read("model riemannSPH;");
+    CHECK(d.limiter == sph::RiemannLimiter::vanLeer);
+    CHECK(d.lowDissipation == sph::LowDissipation::expansion);
+    CHECK(d.eta == 3.0);
+    CHECK(read("riemann { lowDissipation on; }").lowDissipation == sph::LowDissipation::expansion);
+    CHECK(read("riemann { lowDissipation compression; }").lowDissipation == sph::LowDissipation::compression);
+    CHECK(read("riemann { limiter none; }").limiter == sph::RiemannLimiter::none);
+    CHECK(read("riemann { limiter minmod; }").limiter == sph::RiemannLimiter::minmod);
+    CHECK(read("riemann { limiter vanAlbada; }").limiter == sph::RiemannLimiter::vanAlbada);
+    const sph::DissipationSwitch off = read("riemann { lowDissipation off; }").dissipationSwitch(c0);
+    CHECK(off.beta(0.3) == 1.0);
+    CHECK(off.beta(-0.3) == 1.0);
+    const sph::DissipationSwitch expansion = read("riemann { eta 2; }").dissipationSwitch(c0);
+    CHECK(expansion.beta(0.3) == 0.0);   // approaching pair
+    CHECK(expansion.beta(-0.3) == Approx(2.0 * 0.3 / c0).epsilon(1e-15));
+    const sph::DissipationSwitch compression = read("riemann { lowDissipation compression; }").dissipationSwitch(c0);
+    CHECK(compression.beta(0.3) == Approx(3.0 * 0.3 / c0).epsilon(1e-15));
+    CHECK(compression.beta(-0.3) == 0.0);
 }
