@@ -6,6 +6,7 @@
 #include "case/timeFolders.hpp"
 #include "case/timeName.hpp"
 #include "core/error.hpp"
+#include "functionObjects/datFile.hpp"
 #include "functionObjects/functionObject.hpp"
 #include "io/particleFile.hpp"
 #include "io/timeFolderWriter.hpp"
@@ -13,6 +14,9 @@
 #include "models/schemeSettings.hpp"
 #include "physics/motionSettings.hpp"
 #include "physics/tankMotion.hpp"
+#include "functionObjects/datFile.hpp"
+
+#include <optional>
 #include "setup/initialState.hpp"
 #include "setup/setupSettings.hpp"
 #include "solver/controlSettings.hpp"
@@ -22,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace sph {
 
@@ -88,14 +93,14 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     setup.h = schemes.hdx * setup.dx;
     setup.cfl = control.cfl;
     domainBox<D>(setupSettings, schemes.hdx, setup);
-    if (motion.type == "heave") {
-        const HeaveMotion heave = heaveMotion(motion);
-        const Vec<D> up = fluid.g.norm() > 0.0 ? Vec<D>(-fluid.g.normalized()) : Vec<D>::Unit(D - 1);
-        setup.frameAcceleration = [heave, up](double t) { return Vec<D>(heave.acceleration(t) * up); };
-    } else if (motion.type != "none") {
-        throw Error("constant/motionProperties: motion type '" + motion.type + "' is not available in this version (available: none heave)");
+    setup.up = fluid.g.norm() > 0.0 ? Vec<D>(-fluid.g.normalized()) : Vec<D>::Unit(D - 1);
+    {
+        const TankKinematics restart{info.tankDisplacement, info.tankVelocity, 0.0};
+        setup.tank = makeTankMotion(motion, caseDir.root(), info.hasTankState ? &restart : nullptr,
+                                    info.tankFluidForce);
     }
 
+    const std::shared_ptr<TankMotion> tank = setup.tank;
     auto model = makeModel<D>(dicts.schemes, fluid, ModelContext{setup.h, setup.dx});
     const std::string modelName = model->name();
     FluidSolver<D> solver(std::move(particles), setup, std::move(model), info.time, info.step);
@@ -108,6 +113,18 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
               << " s, writeInterval " << control.writeInterval << " s\n"
               << std::flush;
 
+    // The tank's motion, logged every step (postProcessing/tankMotion/<startTime>/tankMotion.dat).
+    std::optional<DatFile> tankLog;
+    auto logTank = [&] {
+        if (!tankLog) return;
+        const TankKinematics k = solver.tank();
+        tankLog->write(solver.time(), {k.displacement, k.velocity, k.acceleration});
+    };
+    if (tank) {
+        tankLog.emplace(caseDir.root(), "tankMotion", info.time, std::vector<std::string>{"z", "dzdt", "d2zdt2"},
+                        std::vector<std::string>{"Tank motion (" + motion.type + ") along the vertical, tank frame of the solver [m, m/s, m/s^2]"});
+        logTank();
+    }
     for (auto& fo : functions) fo->execute(solver.view());
 
     auto write = [&](const char* why) {
@@ -117,6 +134,13 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
         out.dimension = D;
         out.dx = setup.dx;
         out.model = modelName;
+        if (tank && tank->hasState()) {
+            const TankKinematics k = solver.tank();
+            out.hasTankState = true;
+            out.tankDisplacement = k.displacement;
+            out.tankVelocity = k.velocity;
+            out.tankFluidForce = solver.fluidForce();
+        }
         solver.sortById();
         io::writeTimeFolder<D>(caseDir, solver.particles(), out, !cl.noVTK());
         std::cout << why << " time " << timeName(solver.time()) << " (step " << solver.step() << ")\n" << std::flush;
@@ -135,6 +159,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
         while (solver.time() < control.endTime * (1.0 - 1e-12)) {
             const double dt = solver.advance(target);
             solver.refreshDerivedFields();
+            logTank();
             for (auto& fo : functions) fo->execute(solver.view());
             if (solver.time() >= target) {
                 write("Wrote");

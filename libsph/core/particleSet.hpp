@@ -84,6 +84,11 @@ struct StateInfo {
     double dx = 0.0;
     std::string model;
     std::string version;
+    // The state of a tank motion that has one (sdof): attributes tankDisplacement, tankVelocity
+    // and the fluid force of the last RK stage (the next wall filling's acceleration comes from
+    // it), so that a restart repeats the straight run exactly.
+    bool hasTankState = false;
+    double tankDisplacement = 0.0, tankVelocity = 0.0, tankFluidForce = 0.0;
 };
 
 } // namespace sph

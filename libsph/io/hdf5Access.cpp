@@ -242,6 +242,13 @@ void writeAttribute(const File& file, const std::string& attribute, const std::s
     writeScalarAttribute(file, attribute, type.get(), type.get(), &text);
 }
 
+bool hasAttribute(const File& file, const std::string& attribute)
+{
+    const htri_t exists = H5Aexists(file.id.get(), attribute.c_str());
+    if (exists < 0) fail(file.name, "cannot look up attribute '" + attribute + "'");
+    return exists > 0;
+}
+
 double readDoubleAttribute(const File& file, const std::string& attribute)
 {
     double value = 0.0;

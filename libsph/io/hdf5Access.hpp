@@ -51,6 +51,7 @@ void writeAttribute(const File& file, const std::string& attribute, std::int64_t
 void writeAttribute(const File& file, const std::string& attribute, std::int32_t value);
 void writeAttribute(const File& file, const std::string& attribute, const std::string& value);
 
+[[nodiscard]] bool hasAttribute(const File& file, const std::string& attribute);
 // Readers throw "missing attribute 'x'" or a type error.
 [[nodiscard]] double readDoubleAttribute(const File& file, const std::string& attribute);
 [[nodiscard]] std::int64_t readIntegerAttribute(const File& file, const std::string& attribute);

@@ -94,6 +94,12 @@ template <int D> ParticleSet<D> readParticleFile(const std::filesystem::path& fi
     read.dx = hdf5::readDoubleAttribute(h5, "dx");
     read.model = hdf5::readStringAttribute(h5, "model");
     read.version = hdf5::readStringAttribute(h5, "version");
+    read.hasTankState = hdf5::hasAttribute(h5, "tankDisplacement");
+    if (read.hasTankState) {
+        read.tankDisplacement = hdf5::readDoubleAttribute(h5, "tankDisplacement");
+        read.tankVelocity = hdf5::readDoubleAttribute(h5, "tankVelocity");
+        read.tankFluidForce = hdf5::readDoubleAttribute(h5, "tankFluidForce");
+    }
 
     // Check every shape first, so a damaged file fails before anything is read.
     const hdf5::Shape positionShape = hdf5::shapeOf(h5, "position");

@@ -45,6 +45,11 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleSet<D>& 
         hdf5::writeAttribute(h5, "model", info.model);
         hdf5::writeAttribute(h5, "version",
                              info.version.empty() ? std::string(toolkitVersion) : info.version);
+        if (info.hasTankState) {
+            hdf5::writeAttribute(h5, "tankDisplacement", info.tankDisplacement);
+            hdf5::writeAttribute(h5, "tankVelocity", info.tankVelocity);
+            hdf5::writeAttribute(h5, "tankFluidForce", info.tankFluidForce);
+        }
 
         writeVectors<D>(h5, "position", particles.position);
         writeVectors<D>(h5, "velocity", particles.velocity);

@@ -62,7 +62,12 @@ FluidSolver<D>::FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std:
 
 template <int D> Vec<D> FluidSolver<D>::frameAcceleration(double t) const
 {
-    return setup_.frameAcceleration ? setup_.frameAcceleration(t) : Vec<D>::Zero();
+    return setup_.tank ? Vec<D>(setup_.tank->current(t).acceleration * setup_.up) : Vec<D>::Zero();
+}
+
+template <int D> TankKinematics FluidSolver<D>::tank() const
+{
+    return setup_.tank ? setup_.tank->current(time_) : TankKinematics{};
 }
 
 template <int D> void FluidSolver<D>::rebuildNeighbours()
@@ -82,17 +87,19 @@ template <int D> void FluidSolver<D>::rebuildNeighbours()
     activeWalls_ = wallsNearFluid<D>(set_, viscousVelocity_, cells_, setup_.fluid);
 }
 
-template <int D> void FluidSolver<D>::evaluate(double t)
+template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
 {
     const std::size_t n = set_.size();
     const FluidProperties<D>& fluid = setup_.fluid;
-    const Vec<D> gEff = fluid.g - frameAcceleration(t);
+    // Wall filling with the frame acceleration known before this stage's fluid force.
+    const Vec<D> gWall =
+        fluid.g - (setup_.tank ? Vec<D>(setup_.tank->wallFillAcceleration(t) * setup_.up) : Vec<D>::Zero());
     for (std::size_t i = 0; i < n; ++i) {
         if (set_.kind[i] != Kind::fluid) continue;
         set_.pressure[i] = fluid.pressure(set_.density[i]);
         viscousVelocity_[i] = set_.velocity[i];
     }
-    fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, fluid, gEff);
+    fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, fluid, gWall);
     for (std::size_t i = 0; i < n; ++i) volume_[i] = set_.mass[i] / set_.density[i];
 
     StageFields<D> f;
@@ -107,6 +114,17 @@ template <int D> void FluidSolver<D>::evaluate(double t)
     f.kind = set_.kind.data();
     preparation_.prepare(*model_, set_, cells_, kernel_, setup_.dx, f);
     model_->rates(f, set_.position, cells_, kernel_, rates_);
+    // The force on the fluid from the walls and gravity (a coupled tank reacts to it), then the
+    // body force g - a_tank of this stage.
+    Vec<D> aTank = Vec<D>::Zero();
+    if (setup_.tank) {
+        double force = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (set_.kind[i] == Kind::fluid) force += set_.mass[i] * (rates_.dudt[i] + fluid.g).dot(setup_.up);
+        fluidForce_ = force;
+        aTank = setup_.tank->stage(stage, t, dt, force).acceleration * setup_.up;
+    }
+    const Vec<D> gEff = fluid.g - aTank;
     for (std::size_t i = 0; i < n; ++i)
         if (set_.kind[i] == Kind::fluid) rates_.dudt[i] += gEff;
 }
@@ -128,7 +146,8 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     }
     const double t0 = time_;
 
-    evaluate(t0);
+    // The step length is not known before the first stage; stage 0 does not depend on it.
+    evaluate(t0, 0, 0.0);
     double aMax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
         if (set_.kind[i] == Kind::fluid) aMax = std::max(aMax, rates_.dudt[i].norm());
@@ -140,7 +159,7 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
 
     try {
         for (int s = 0; s < 4; ++s) {
-            if (s > 0) evaluate(t0 + rk4::c[s] * dt);
+            if (s > 0) evaluate(t0 + rk4::c[s] * dt, s, dt);
             const double b = rk4::b[s];
             const double a = rk4::a[s] * dt;
             // Particles move with u + du in the quasi-Lagrangian models (seed Eq. 1).
@@ -170,7 +189,9 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
         }
         time_ = lands ? targetTime : t0 + dt;
         checkState(time_);
+        if (setup_.tank) setup_.tank->accept(dt);
     } catch (const Error& e) {
+        if (setup_.tank) setup_.tank->reject();
         for (std::size_t i = 0; i < n; ++i) {
             set_.position[i] = r0_[i];
             set_.velocity[i] = u0_[i];

@@ -4,6 +4,7 @@
 #pragma once
 #include "core/error.hpp"
 #include "models/model.hpp"
+#include "physics/tankMotion.hpp"
 #include "solver/solverView.hpp"
 #include "solver/stagePreparation.hpp"
 #include "time/timeStep.hpp"
@@ -22,7 +23,9 @@ template <int D> struct SolverSetup {
     double cfl = 1.0;
     Vec<D> boxLo = Vec<D>::Zero(), boxHi = Vec<D>::Zero();   // fluid leaving it stops the run
     std::array<bool, D> periodic{};
-    std::function<Vec<D>(double)> frameAcceleration;         // a_tank(t); empty: 0
+    // The tank's motion along `up` (nullptr: at rest); a_tank = acceleration * up.
+    std::shared_ptr<TankMotion> tank;
+    Vec<D> up = Vec<D>::Unit(D - 1);
 };
 
 // A step that produced a non-finite value or lost a particle; the solver state has been
@@ -53,14 +56,20 @@ public:
     [[nodiscard]] const ModelBase<D>& model() const { return *model_; }
     [[nodiscard]] std::size_t fluidCount() const { return fluidCount_; }
     [[nodiscard]] SolverView<D> view() const;
+    // The tank's kinematics now (all zero for a tank at rest).
+    [[nodiscard]] TankKinematics tank() const;
+    // The force along up on the fluid from the walls and gravity at the latest RK stage (what a
+    // coupled tank motion reacts to); stored with an sdof state for restarts.
+    [[nodiscard]] double fluidForce() const { return fluidForce_; }
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
 
 private:
     void rebuildNeighbours();
-    void evaluate(double t);          // rates_ at the current state
+    void evaluate(double t, int stage, double dt);   // rates_ at the current state (RK stage, step)
     void checkState(double t) const;  // throws SolverFailure on NaN/Inf or a lost particle
-    Vec<D> frameAcceleration(double t) const;
+    Vec<D> frameAcceleration(double t) const;   // of the accepted state
+    double fluidForce_ = 0.0;   // sum m (du/dt + a_tank) . up of the latest stage (TankMotion::stage)
 
     ParticleSet<D> set_;
     SolverSetup<D> setup_;

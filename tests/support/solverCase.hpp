@@ -4,6 +4,7 @@
 #include "setup/initialState.hpp"
 #include "solver/fluidSolver.hpp"
 
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -14,7 +15,8 @@ namespace sphTest {
 // periodic axes), starting at `time`, step 0. `edit` may change the initial particles.
 template <int D, class Edit>
 sph::FluidSolver<D> solverFromText(const std::string& setupText, const std::string& physicalText,
-                                   const std::string& schemesText, double cfl, double time, Edit&& edit)
+                                   const std::string& schemesText, double cfl, double time, Edit&& edit,
+                                   std::shared_ptr<sph::TankMotion> tank = {})
 {
     const auto setup = sph::readSetupSettings<D>(sph::parseDictionary(setupText, "system/caseSetupDict"));
     const auto fluid =
@@ -35,6 +37,8 @@ sph::FluidSolver<D> solverFromText(const std::string& setupText, const std::stri
         s.boxHi[a] = setup.domainMax[a] + margin;
     }
     s.periodic = setup.periodic;
+    s.tank = std::move(tank);
+    if (fluid.g.norm() > 0.0) s.up = -fluid.g.normalized();
     auto model = sph::makeModel<D>(schemes, fluid, sph::ModelContext{s.h, s.dx});
     return sph::FluidSolver<D>(std::move(particles), s, std::move(model), time, 0);
 }
