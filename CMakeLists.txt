@@ -24,7 +24,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOXML)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(muparser REQUIRED)
 if(SPH_WITH_OPENMP)

@@ -1,3 +1,6 @@
 list(APPEND SPH_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/solverRun.cpp
 )
+list(APPEND SPH_APP_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/postProcessCase.cpp
+)

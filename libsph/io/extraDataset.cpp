@@ -1,4 +1,4 @@
-// writeExtraDataset: adds or replaces one optional dataset of a particle file, copy-on-write
+// writeExtraDataset(s): adds or replaces optional datasets of a particle file, copy-on-write
 // (copy to "<file>.tmp", modify the copy, rename over), so a failure leaves the original intact.
 #include "io/atomicFile.hpp"
 #include "io/hdf5Access.hpp"
@@ -9,14 +9,15 @@
 
 namespace sph::io {
 
-void writeExtraDataset(const std::filesystem::path& file, const std::string& name,
-                       const std::vector<double>& values, int components)
+void writeExtraDatasets(const std::filesystem::path& file, const std::vector<ExtraDataset>& datasets)
 {
     const std::string fileName = file.string();
-    checkOptionalFieldName(name, fileName);
-    if (components < 1)
-        throw Error(fileName + ": dataset '" + name + "' needs at least 1 component, got " +
-                    std::to_string(components));
+    for (const ExtraDataset& d : datasets) {
+        checkOptionalFieldName(d.name, fileName);
+        if (d.components < 1)
+            throw Error(fileName + ": dataset '" + d.name + "' needs at least 1 component, got " +
+                        std::to_string(d.components));
+    }
     hsize_t n = 0;
     {
         // The particle count comes from the (validated) original, opened read-only.
@@ -28,17 +29,28 @@ void writeExtraDataset(const std::filesystem::path& file, const std::string& nam
                         ", expected N x " + std::to_string(dimension));
         n = position[0];
     }
-    const auto columns = static_cast<hsize_t>(components);
-    if (values.size() != n * columns)
-        throw Error(fileName + ": dataset '" + name + "' has " + std::to_string(values.size()) +
-                    " values, expected " + std::to_string(n) + " x " + std::to_string(components));
-    const hdf5::Shape shape = components == 1 ? hdf5::Shape{n} : hdf5::Shape{n, columns};
+    for (const ExtraDataset& d : datasets) {
+        if (d.values.size() != n * static_cast<hsize_t>(d.components))
+            throw Error(fileName + ": dataset '" + d.name + "' has " + std::to_string(d.values.size()) +
+                        " values, expected " + std::to_string(n) + " x " + std::to_string(d.components));
+    }
     writeAtomically(file, [&](const std::filesystem::path& tmp) {
         std::filesystem::copy_file(file, tmp, std::filesystem::copy_options::overwrite_existing);
         hdf5::File h5 = hdf5::openForUpdate(tmp, fileName);
-        hdf5::writeDataset(h5, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), shape);
+        for (const ExtraDataset& d : datasets) {
+            const auto columns = static_cast<hsize_t>(d.components);
+            const hdf5::Shape shape = d.components == 1 && !d.column ? hdf5::Shape{n} : hdf5::Shape{n, columns};
+            hdf5::writeDataset(h5, d.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.values.data(), shape);
+            if (!d.description.empty()) hdf5::writeDatasetAttribute(h5, d.name, "description", d.description);
+        }
         hdf5::close(h5);
     });
+}
+
+void writeExtraDataset(const std::filesystem::path& file, const std::string& name,
+                       const std::vector<double>& values, int components)
+{
+    writeExtraDatasets(file, {ExtraDataset{name, values, components, false, {}}});
 }
 
 } // namespace sph::io

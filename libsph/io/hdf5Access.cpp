@@ -242,6 +242,21 @@ void writeAttribute(const File& file, const std::string& attribute, const std::s
     writeScalarAttribute(file, attribute, type.get(), type.get(), &text);
 }
 
+void writeDatasetAttribute(const File& file, const std::string& dataset, const std::string& attribute,
+                           const std::string& value)
+{
+    const Hid object = openDataset(file, dataset);
+    if (H5Aexists(object.get(), attribute.c_str()) > 0) H5Adelete(object.get(), attribute.c_str());
+    const Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), H5T_VARIABLE);
+    const Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+    const Hid id(H5Acreate2(object.get(), attribute.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                 H5Aclose);
+    const char* text = value.c_str();
+    if (!id.valid() || H5Awrite(id.get(), type.get(), &text) < 0)
+        fail(file.name, "cannot write attribute '" + attribute + "' of dataset '" + dataset + "'");
+}
+
 double readDoubleAttribute(const File& file, const std::string& attribute)
 {
     double value = 0.0;

@@ -50,6 +50,9 @@ void writeAttribute(const File& file, const std::string& attribute, double value
 void writeAttribute(const File& file, const std::string& attribute, std::int64_t value);
 void writeAttribute(const File& file, const std::string& attribute, std::int32_t value);
 void writeAttribute(const File& file, const std::string& attribute, const std::string& value);
+// A variable-length string attribute on a dataset (replaced when present).
+void writeDatasetAttribute(const File& file, const std::string& dataset, const std::string& attribute,
+                           const std::string& value);
 
 // Readers throw "missing attribute 'x'" or a type error.
 [[nodiscard]] double readDoubleAttribute(const File& file, const std::string& attribute);

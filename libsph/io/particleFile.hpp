@@ -30,6 +30,18 @@ template <int D>
 void writeExtraDataset(const std::filesystem::path& file, const std::string& name,
                        const std::vector<double>& values, int components);
 
+// Several optional datasets in one atomic rewrite (utilities writing fields that belong
+// together, e.g. vorticity and enstrophy). `column` writes a scalar as N x 1 instead of N;
+// a non-empty `description` becomes the dataset's string attribute "description".
+struct ExtraDataset {
+    std::string name;
+    std::vector<double> values;   // N * components, row-major
+    int components = 1;
+    bool column = false;
+    std::string description;
+};
+void writeExtraDatasets(const std::filesystem::path& file, const std::vector<ExtraDataset>& datasets);
+
 // Names of all datasets in the file (sorted).
 [[nodiscard]] std::vector<std::string> listDatasets(const std::filesystem::path& file);
 

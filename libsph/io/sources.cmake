@@ -6,7 +6,9 @@ list(APPEND SPH_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/particleFileWrite.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particleFileRead.cpp
   ${CMAKE_CURRENT_LIST_DIR}/extraDataset.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/polyDataFile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtpWriter.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/surfaceOutput.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pvdWriter.cpp
 )
 # Time-folder output (lead)

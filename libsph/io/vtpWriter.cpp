@@ -1,17 +1,13 @@
 // writeParticlesVtp: particles as VTK XML PolyData for ParaView (one VTK_VERTEX per particle,
 // every field a point array, field data TimeValue), binary appended, zlib, atomic.
-#include "io/atomicFile.hpp"
 #include "io/particleChecks.hpp"
+#include "io/polyDataFile.hpp"
 #include "io/vtkOutput.hpp"
 
 #include "core/error.hpp"
 
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
-#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
-#include <vtkExecutive.h>
-#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -19,7 +15,6 @@
 #include <vtkPolyData.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkXMLPolyDataWriter.h>
 
 namespace sph::io {
 
@@ -88,26 +83,8 @@ template <int D> vtkNew<vtkPolyData> polyData(const ParticleSet<D>& particles, d
     for (const auto& [name, values] : particles.vectorFields)
         data->AddArray(vectorArray<D>(name, values));
 
-    // ParaView reads the time of a lone .vtp from this field-data array.
-    vtkNew<vtkDoubleArray> timeValue;
-    timeValue->SetName("TimeValue");
-    timeValue->SetNumberOfTuples(1);
-    timeValue->SetValue(0, time);
-    poly->GetFieldData()->AddArray(timeValue);
+    addTimeValue(poly, time);
     return poly;
-}
-
-// VTK reports errors through its output window; an observer keeps the first one instead,
-// reduced to one line: "ERROR: In <source>, line N\n<class> (0x...): <message>\n\n".
-void collectError(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-    auto& first = *static_cast<std::string*>(clientData);
-    if (callData == nullptr || !first.empty()) return;
-    std::string text = static_cast<const char*>(callData);
-    text.erase(text.find_last_not_of("\n ") + 1);
-    text.erase(0, text.find_last_of('\n') + 1);
-    if (const auto colon = text.find("): "); colon != std::string::npos) text.erase(0, colon + 3);
-    first = text.empty() ? "unknown VTK error" : text;
 }
 
 } // namespace
@@ -119,24 +96,7 @@ void writeParticlesVtp(const std::filesystem::path& file, const ParticleSet<D>& 
     const std::string name = file.string();
     checkParticleSet(particles, name);
     const vtkNew<vtkPolyData> poly = polyData(particles, time);
-    writeAtomically(file, [&](const std::filesystem::path& tmp) {
-        std::string message;
-        vtkNew<vtkCallbackCommand> onError;
-        onError->SetCallback(collectError);
-        onError->SetClientData(&message);
-        vtkNew<vtkXMLPolyDataWriter> writer;
-        writer->AddObserver(vtkCommand::ErrorEvent, onError);
-        writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, onError);
-        writer->SetInputData(poly);
-        writer->SetFileName(tmp.string().c_str());
-        writer->SetDataModeToAppended();
-        writer->EncodeAppendedDataOff(); // raw binary, not base64
-        writer->SetCompressorTypeToZLib();
-        writer->SetHeaderTypeToUInt64(); // block sizes beyond 4 GiB
-        if (writer->Write() != 1 || !message.empty())
-            throw Error(name + ": cannot write VTK file " + tmp.string() +
-                        (message.empty() ? "" : ": " + message));
-    });
+    writePolyData(file, poly);
 }
 
 template void writeParticlesVtp<2>(const std::filesystem::path&, const ParticleSet<2>&, double);

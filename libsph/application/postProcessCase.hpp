@@ -1,0 +1,53 @@
+// What the post-processing utilities (vorticityField, freeSurfaceExtract) share: the selected
+// time folders, each particles.h5 checked complete before anything is written, h / dx from
+// system/sphSchemes, the periodic axes of system/caseSetupDict, and a cell-sorted copy of a
+// time's particles with the stage arrays the operators read.
+#pragma once
+#include "case/caseDirectory.hpp"
+#include "case/commandLine.hpp"
+#include "case/timeFolders.hpp"
+#include "core/particleSet.hpp"
+#include "kernel/wendlandC2.hpp"
+#include "models/stageFields.hpp"
+#include "neighbour/cellList.hpp"
+
+#include <array>
+#include <vector>
+
+namespace sph {
+
+struct PostProcessCase {
+    CaseDirectory caseDir{"."};
+    std::vector<TimeFolder> times;   // selected by -time / -latestTime, all by default
+    int dimension = 2;
+    double hdx = 2.0;                // system/sphSchemes (default 2), after -set
+    std::array<bool, 3> periodic{};  // system/caseSetupDict (none when absent)
+    std::array<double, 3> domainMin{}, domainMax{};
+};
+
+// Reads the settings and checks every selected <time>/particles.h5 reads completely (all
+// datasets, one dimension across times): a missing or damaged file is an sph::Error naming it,
+// thrown before any time folder is modified.
+[[nodiscard]] PostProcessCase openPostProcessCase(const CommandLine& cl);
+
+// A time's particles sorted by cell for the neighbour passes, and the way back to file order.
+template <int D> struct SortedParticles {
+    ParticleSet<D> set;                 // cell-sorted copy
+    std::vector<std::size_t> fileRow;   // fileRow[k]: row in the file of sorted particle k
+    std::vector<double> volume;         // m / rho
+    std::vector<double> fluidMask;      // 1 fluid, 0 wall
+    WendlandC2<D> kernel;
+    CellList<D> cells;
+
+    // Stage arrays over `set` (viscousVelocity = the stored velocity, walls included).
+    [[nodiscard]] StageFields<D> fields() const;
+    // `sorted` holds `components` values per sorted particle; returns them in file order.
+    [[nodiscard]] std::vector<double> toFileOrder(const std::vector<double>& sorted, int components) const;
+};
+
+// Box: the particles' bounding box, the domain on periodic axes; h = hdx * dx.
+template <int D>
+[[nodiscard]] SortedParticles<D> sortForNeighbours(const ParticleSet<D>& particles, const PostProcessCase& pc,
+                                                   double dx);
+
+} // namespace sph

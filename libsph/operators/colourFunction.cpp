@@ -1,0 +1,59 @@
+// Colour function on a grid (freeSurfaceExtract's contour).
+#include "operators/colourFunction.hpp"
+
+#include "core/error.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace sph {
+
+template <int D> ScalarGrid<D> gridAroundFluid(const StageFields<D>& f, double spacing, double margin)
+{
+    if (!(spacing > 0.0) || !std::isfinite(spacing))
+        throw Error("colour grid: spacing must be positive and finite, got " + std::to_string(spacing));
+    Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::infinity());
+    Vec<D> hi = -lo;
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < f.size; ++i) {
+        if (f.kind[i] != Kind::fluid) continue;
+        lo = lo.cwiseMin(f.position[i]);
+        hi = hi.cwiseMax(f.position[i]);
+        ++fluid;
+    }
+    if (fluid == 0) throw Error("colour grid: there are no fluid particles");
+    ScalarGrid<D> grid;
+    grid.spacing = spacing;
+    grid.origin = lo - Vec<D>::Constant(margin);
+    for (int a = 0; a < D; ++a)
+        grid.count[a] = static_cast<int>(std::ceil((hi[a] - lo[a] + 2.0 * margin) / spacing - 1e-9)) + 1;
+    return grid;
+}
+
+template <int D>
+void sampleColour(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
+                  const WendlandC2<D>& kernel, ScalarGrid<D>& grid)
+{
+    const std::size_t n = grid.size();
+    grid.values.assign(n, 0.0);
+    const double support2 = kernel.supportSquared();
+    const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const auto index = static_cast<std::size_t>(k);
+        double c = 0.0;
+        cells.forEachNeighbourOf(grid.node(index), positions, [&](std::size_t j, const Vec<D>&, double r2) {
+            if (r2 < support2 && f.kind[j] == Kind::fluid) c += kernel.value(std::sqrt(r2)) * f.volume[j];
+        });
+        grid.values[index] = c;
+    }
+}
+
+template ScalarGrid<2> gridAroundFluid<2>(const StageFields<2>&, double, double);
+template ScalarGrid<3> gridAroundFluid<3>(const StageFields<3>&, double, double);
+template void sampleColour<2>(const StageFields<2>&, const std::vector<Vec<2>>&, const CellList<2>&,
+                              const WendlandC2<2>&, ScalarGrid<2>&);
+template void sampleColour<3>(const StageFields<3>&, const std::vector<Vec<3>>&, const CellList<3>&,
+                              const WendlandC2<3>&, ScalarGrid<3>&);
+
+} // namespace sph
