@@ -1,0 +1,133 @@
+// freeSurfaceExtract: for each selected time folder, the free-surface particles of the Marrone
+// 2010 detection (library detectFreeSurface) with their normals, and the free surface itself as
+// the 0.5 level set of the SPH colour function C(x) = sum_j W(x - x_j) V_j of the fluid particles,
+// contoured on a grid of spacing dx/2 over the fluid's bounding box plus 2h (a polyline in 2D,
+// a triangulated surface in 3D); contour parts within dx of a wall particle (the wetted walls)
+// are removed. Writes <time>/freeSurfaceParticles.vtp, <time>/freeSurface.vtp, the datasets
+// freeSurface and normal in <time>/particles.h5 (and particles.vtp unless -noVTK), and the
+// series freeSurface.pvd and freeSurfaceParticles.pvd in the case directory.
+#include "application/postProcessCase.hpp"
+#include "case/applicationMain.hpp"
+#include "case/commandLine.hpp"
+#include "io/particleFile.hpp"
+#include "io/surfaceOutput.hpp"
+#include "io/timeFolderWriter.hpp"
+#include "io/vtkOutput.hpp"
+#include "operators/colourFunction.hpp"
+#include "operators/freeSurface.hpp"
+#include "operators/renormalisation.hpp"
+#include "operators/surfaceMesh.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double colourLevel = 0.5;        // C = 1/2 on a flat surface of a filled half-space
+constexpr double gridSpacingOverDx = 0.5;  // contour grid spacing dx/2
+constexpr double wallTrimOverDx = 1.0;     // contour points nearer a wall particle than dx are dropped
+
+template <int D> void processTime(const sph::PostProcessCase& pc, const sph::TimeFolder& t, bool vtk, bool& newVtp)
+{
+    const fs::path file = t.path / "particles.h5";
+    sph::StateInfo info;
+    sph::ParticleSet<D> particles = sph::io::readParticleFile<D>(file, info);
+    const sph::SortedParticles<D> sorted = sph::sortForNeighbours<D>(particles, pc, info.dx);
+    const sph::StageFields<D> f = sorted.fields();
+
+    std::vector<sph::Mat<D>> L;
+    sph::computeRenormalisation<D>(f, sorted.set.position, sorted.cells, sorted.kernel, L);
+    sph::FreeSurfaceFields<D> detected;
+    sph::detectFreeSurface<D>(f, sorted.set.position, sorted.cells, sorted.kernel, L, detected);
+
+    const std::size_t n = sorted.set.size();
+    std::vector<double> flagSorted(n), normalSorted(n * D);
+    for (std::size_t i = 0; i < n; ++i) {
+        flagSorted[i] = detected.surface[i];
+        for (int a = 0; a < D; ++a) normalSorted[i * D + static_cast<std::size_t>(a)] = detected.normal[i][a];
+    }
+    const std::vector<double> flag = sorted.toFileOrder(flagSorted, 1);
+    const std::vector<double> normal = sorted.toFileOrder(normalSorted, D);
+
+    // The free-surface particles, in file order, with their normals and ids.
+    sph::ParticleSet<D> surface;
+    std::vector<sph::Vec<D>>& surfaceNormal = surface.vectorFields["normal"];
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (flag[i] == 0.0) continue;
+        surface.add(particles.position[i], particles.velocity[i], particles.density[i], particles.pressure[i],
+                    particles.mass[i], particles.kind[i]);
+        surface.id.back() = particles.id[i];
+        surfaceNormal.back() = Eigen::Map<const sph::Vec<D>>(&normal[i * D]);
+    }
+
+    // The colour contour, without its parts along the walls.
+    const double dx = info.dx;
+    sph::ScalarGrid<D> grid = sph::gridAroundFluid<D>(f, gridSpacingOverDx * dx, sorted.kernel.support());
+    sph::sampleColour<D>(f, sorted.set.position, sorted.cells, sorted.kernel, grid);
+    const sph::SurfaceMesh<D> contour = sph::io::contourGrid<D>(grid, colourLevel);
+    const double trim2 = wallTrimOverDx * wallTrimOverDx * dx * dx;
+    const sph::SurfaceMesh<D> free = sph::keepCells<D>(contour, [&](const sph::Vec<D>& x) {
+        bool nearWall = false;
+        sorted.cells.forEachNeighbourOf(x, sorted.set.position, [&](std::size_t j, const sph::Vec<D>&, double r2) {
+            nearWall = nearWall || (r2 < trim2 && sorted.set.kind[j] == sph::Kind::wall);
+        });
+        return !nearWall;
+    });
+
+    sph::io::writeParticlesVtp<D>(t.path / "freeSurfaceParticles.vtp", surface, info.time);
+    sph::io::writeSurfaceVtp<D>(t.path / "freeSurface.vtp", free, info.time);
+    sph::io::writeExtraDatasets(
+        file, {{"freeSurface", flag, 1, false, "1: free-surface particle (Marrone et al. 2010 detection), 0: not; walls 0"},
+               {"normal", normal, D, false, "outward unit normal n = nu/|nu|, nu = -L sum_j grad W_ij V_j; 0 where undefined"}});
+    if (vtk) {
+        newVtp = newVtp || !fs::exists(t.path / "particles.vtp");
+        particles.scalarFields["freeSurface"] = flag;
+        auto& nv = particles.vectorFields["normal"];
+        nv.resize(particles.size());
+        for (std::size_t i = 0; i < particles.size(); ++i) nv[i] = Eigen::Map<const sph::Vec<D>>(&normal[i * D]);
+        sph::io::writeParticlesVtp<D>(t.path / "particles.vtp", particles, info.time);
+    }
+    std::printf("Time %s: %zu free-surface particles, contour %s %.6g m%s (%.6g with the wetted walls)\n", t.name.c_str(),
+                surface.size(), D == 2 ? "length" : "area", sph::measure<D>(free), D == 2 ? "" : "^2",
+                sph::measure<D>(contour));
+    std::fflush(stdout);
+}
+
+// <case>/<name>.pvd over every time folder holding <time>/<name>.vtp.
+void writeSeries(const sph::PostProcessCase& pc, const std::string& name)
+{
+    std::vector<sph::io::PvdEntry> entries;
+    for (const sph::TimeFolder& f : sph::listTimeFolders(pc.caseDir.root()))
+        if (fs::exists(f.path / (name + ".vtp"))) entries.push_back({f.time, f.name + "/" + name + ".vtp"});
+    sph::io::writePvd(pc.caseDir.root() / (name + ".pvd"), entries);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    return sph::guardedMain("freeSurfaceExtract", [&] {
+        sph::CommandLine cl(
+            "freeSurfaceExtract",
+            "Free surface of each selected time: the free-surface particles (Marrone et al. 2010) with their\n"
+            "normals as <time>/freeSurfaceParticles.vtp, and the 0.5 contour of the SPH colour function of\n"
+            "the fluid (grid spacing dx/2; parts within dx of a wall removed) as <time>/freeSurface.vtp\n"
+            "(a polyline in 2D, a surface in 3D), with the series freeSurface.pvd and freeSurfaceParticles.pvd.\n"
+            "The flags and normals also go into <time>/particles.h5 as datasets freeSurface and normal\n"
+            "(and into particles.vtp unless -noVTK). h = hdx dx (hdx from system/sphSchemes).",
+            {.timeSelection = true, .noVTK = true});
+        if (!cl.parse(argc, argv)) return 0;
+        const sph::PostProcessCase pc = sph::openPostProcessCase(cl);
+        bool newVtp = false;
+        for (const sph::TimeFolder& t : pc.times) {
+            if (pc.dimension == 2) processTime<2>(pc, t, !cl.noVTK(), newVtp);
+            else processTime<3>(pc, t, !cl.noVTK(), newVtp);
+        }
+        writeSeries(pc, "freeSurface");
+        writeSeries(pc, "freeSurfaceParticles");
+        if (newVtp) sph::io::refreshPvd(pc.caseDir);
+        return 0;
+    });
+}
