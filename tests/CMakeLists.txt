@@ -24,7 +24,7 @@ function(sph_test name)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
-foreach(area core dictionary case io kernel neighbour setup operators freeSurface solver deltaStar riemann functionObjects apps)
+foreach(area core dictionary case io kernel neighbour setup operators freeSurface solver deltaStar riemann functionObjects apps utilities)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
@@ -32,5 +32,5 @@ endforeach()
 
 # `cmake --install build --prefix P` puts every application in P/bin, runnable from there.
 add_test(NAME "install: applications in prefix/bin run"
-  COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/testInstall' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/testInstall' > /dev/null && for app in caseSetup sphFoam; do '${CMAKE_BINARY_DIR}/testInstall/bin/'$app -help > /dev/null || exit 1; done")
+  COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/testInstall' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/testInstall' > /dev/null && for app in caseSetup sphFoam vorticityField freeSurfaceExtract; do '${CMAKE_BINARY_DIR}/testInstall/bin/'$app -help > /dev/null || exit 1; done")
 set_tests_properties("install: applications in prefix/bin run" PROPERTIES LABELS app)

@@ -31,8 +31,20 @@ template <int D> ScalarGrid<D> gridAroundFluid(const StageFields<D>& f, double s
 }
 
 template <int D>
+double colourAt(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
+                const WendlandC2<D>& kernel, const Vec<D>& x, Kind kind)
+{
+    const double support2 = kernel.supportSquared();
+    double c = 0.0;
+    cells.forEachNeighbourOf(x, positions, [&](std::size_t j, const Vec<D>&, double r2) {
+        if (r2 < support2 && f.kind[j] == kind) c += kernel.value(std::sqrt(r2)) * f.volume[j];
+    });
+    return c;
+}
+
+template <int D>
 void sampleColour(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
-                  const WendlandC2<D>& kernel, ScalarGrid<D>& grid)
+                  const WendlandC2<D>& kernel, ScalarGrid<D>& grid, bool withWalls)
 {
     const std::size_t n = grid.size();
     grid.values.assign(n, 0.0);
@@ -43,7 +55,7 @@ void sampleColour(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
         const auto index = static_cast<std::size_t>(k);
         double c = 0.0;
         cells.forEachNeighbourOf(grid.node(index), positions, [&](std::size_t j, const Vec<D>&, double r2) {
-            if (r2 < support2 && f.kind[j] == Kind::fluid) c += kernel.value(std::sqrt(r2)) * f.volume[j];
+            if (r2 < support2 && (withWalls || f.kind[j] == Kind::fluid)) c += kernel.value(std::sqrt(r2)) * f.volume[j];
         });
         grid.values[index] = c;
     }
@@ -51,9 +63,13 @@ void sampleColour(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
 
 template ScalarGrid<2> gridAroundFluid<2>(const StageFields<2>&, double, double);
 template ScalarGrid<3> gridAroundFluid<3>(const StageFields<3>&, double, double);
+template double colourAt<2>(const StageFields<2>&, const std::vector<Vec<2>>&, const CellList<2>&,
+                            const WendlandC2<2>&, const Vec<2>&, Kind);
+template double colourAt<3>(const StageFields<3>&, const std::vector<Vec<3>>&, const CellList<3>&,
+                            const WendlandC2<3>&, const Vec<3>&, Kind);
 template void sampleColour<2>(const StageFields<2>&, const std::vector<Vec<2>>&, const CellList<2>&,
-                              const WendlandC2<2>&, ScalarGrid<2>&);
+                              const WendlandC2<2>&, ScalarGrid<2>&, bool);
 template void sampleColour<3>(const StageFields<3>&, const std::vector<Vec<3>>&, const CellList<3>&,
-                              const WendlandC2<3>&, ScalarGrid<3>&);
+                              const WendlandC2<3>&, ScalarGrid<3>&, bool);
 
 } // namespace sph

@@ -39,9 +39,15 @@ template <int D> struct ScalarGrid {
 template <int D>
 [[nodiscard]] ScalarGrid<D> gridAroundFluid(const StageFields<D>& f, double spacing, double margin);
 
-// Fills grid.values with C(x) of the fluid particles of the cell-sorted set `f` (walls do not count).
+// C(x) = sum_j W(x - x_j) V_j over the particles of kind `kind` of the cell-sorted set `f`.
+template <int D>
+[[nodiscard]] double colourAt(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
+                              const WendlandC2<D>& kernel, const Vec<D>& x, Kind kind);
+
+// Fills grid.values with C(x) of the fluid particles, plus that of the wall particles when
+// `withWalls` (the walls then fill in the colour the fluid lacks along them).
 template <int D>
 void sampleColour(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
-                  const WendlandC2<D>& kernel, ScalarGrid<D>& grid);
+                  const WendlandC2<D>& kernel, ScalarGrid<D>& grid, bool withWalls = false);
 
 } // namespace sph

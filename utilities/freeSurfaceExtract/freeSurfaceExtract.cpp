@@ -2,8 +2,8 @@
 // 2010 detection (library detectFreeSurface) with their normals, and the free surface itself as
 // the 0.5 level set of the SPH colour function C(x) = sum_j W(x - x_j) V_j of the fluid particles,
 // contoured on a grid of spacing dx/2 over the fluid's bounding box plus 2h (a polyline in 2D,
-// a triangulated surface in 3D); contour parts within dx of a wall particle (the wetted walls)
-// are removed. Writes <time>/freeSurfaceParticles.vtp, <time>/freeSurface.vtp, the datasets
+// a triangulated surface in 3D). With walls, the wall particles' colour is added (so the surface
+// meets the walls) and the contour parts where the walls' colour exceeds the fluid's are removed. Writes <time>/freeSurfaceParticles.vtp, <time>/freeSurface.vtp, the datasets
 // freeSurface and normal in <time>/particles.h5 (and particles.vtp unless -noVTK), and the
 // series freeSurface.pvd and freeSurfaceParticles.pvd in the case directory.
 #include "application/postProcessCase.hpp"
@@ -27,7 +27,6 @@ namespace fs = std::filesystem;
 
 constexpr double colourLevel = 0.5;        // C = 1/2 on a flat surface of a filled half-space
 constexpr double gridSpacingOverDx = 0.5;  // contour grid spacing dx/2
-constexpr double wallTrimOverDx = 1.0;     // contour points nearer a wall particle than dx are dropped
 
 template <int D> void processTime(const sph::PostProcessCase& pc, const sph::TimeFolder& t, bool vtk, bool& newVtp)
 {
@@ -62,18 +61,20 @@ template <int D> void processTime(const sph::PostProcessCase& pc, const sph::Tim
         surfaceNormal.back() = Eigen::Map<const sph::Vec<D>>(&normal[i * D]);
     }
 
-    // The colour contour, without its parts along the walls.
+    // The colour contour. With walls, their colour fills in what the fluid lacks along them, so the
+    // free surface runs up to the wall; the contour's parts where the walls' colour exceeds the
+    // fluid's (the dry inner faces and the outside of the walls) are then removed.
     const double dx = info.dx;
+    const bool walls = particles.count(sph::Kind::wall) > 0;
     sph::ScalarGrid<D> grid = sph::gridAroundFluid<D>(f, gridSpacingOverDx * dx, sorted.kernel.support());
-    sph::sampleColour<D>(f, sorted.set.position, sorted.cells, sorted.kernel, grid);
+    sph::sampleColour<D>(f, sorted.set.position, sorted.cells, sorted.kernel, grid, walls);
     const sph::SurfaceMesh<D> contour = sph::io::contourGrid<D>(grid, colourLevel);
-    const double trim2 = wallTrimOverDx * wallTrimOverDx * dx * dx;
     const sph::SurfaceMesh<D> free = sph::keepCells<D>(contour, [&](const sph::Vec<D>& x) {
-        bool nearWall = false;
-        sorted.cells.forEachNeighbourOf(x, sorted.set.position, [&](std::size_t j, const sph::Vec<D>&, double r2) {
-            nearWall = nearWall || (r2 < trim2 && sorted.set.kind[j] == sph::Kind::wall);
-        });
-        return !nearWall;
+        if (!walls) return true;
+        const auto colour = [&](sph::Kind k) {
+            return sph::colourAt<D>(f, sorted.set.position, sorted.cells, sorted.kernel, x, k);
+        };
+        return colour(sph::Kind::fluid) >= colour(sph::Kind::wall);
     });
 
     sph::io::writeParticlesVtp<D>(t.path / "freeSurfaceParticles.vtp", surface, info.time);
@@ -89,7 +90,7 @@ template <int D> void processTime(const sph::PostProcessCase& pc, const sph::Tim
         for (std::size_t i = 0; i < particles.size(); ++i) nv[i] = Eigen::Map<const sph::Vec<D>>(&normal[i * D]);
         sph::io::writeParticlesVtp<D>(t.path / "particles.vtp", particles, info.time);
     }
-    std::printf("Time %s: %zu free-surface particles, contour %s %.6g m%s (%.6g with the wetted walls)\n", t.name.c_str(),
+    std::printf("Time %s: %zu free-surface particles, contour %s %.6g m%s (%.6g before removing the parts on walls)\n", t.name.c_str(),
                 surface.size(), D == 2 ? "length" : "area", sph::measure<D>(free), D == 2 ? "" : "^2",
                 sph::measure<D>(contour));
     std::fflush(stdout);
@@ -113,8 +114,9 @@ int main(int argc, char** argv)
             "freeSurfaceExtract",
             "Free surface of each selected time: the free-surface particles (Marrone et al. 2010) with their\n"
             "normals as <time>/freeSurfaceParticles.vtp, and the 0.5 contour of the SPH colour function of\n"
-            "the fluid (grid spacing dx/2; parts within dx of a wall removed) as <time>/freeSurface.vtp\n"
-            "(a polyline in 2D, a surface in 3D), with the series freeSurface.pvd and freeSurfaceParticles.pvd.\n"
+            "the fluid (grid spacing dx/2; walls fill in the colour along them, contour parts on the walls\n"
+            "removed) as <time>/freeSurface.vtp"
+            " (a polyline in 2D, a surface in 3D), with the series freeSurface.pvd and freeSurfaceParticles.pvd.\n"
             "The flags and normals also go into <time>/particles.h5 as datasets freeSurface and normal\n"
             "(and into particles.vtp unless -noVTK). h = hdx dx (hdx from system/sphSchemes).",
             {.timeSelection = true, .noVTK = true});
