@@ -144,7 +144,7 @@ TEST_CASE("vorticityField: -time and -latestTime act on the selected folders onl
     fs::remove_all(c.parent_path());
 }
 
-TEST_CASE("vorticityField: a truncated or missing particles.h5 is one line naming it; nothing is written",
+TEST_CASE("vorticityField: a truncated or missing particles.h5 is one line naming it, nothing is written",
           "[vorticityField]")
 {
     const fs::path c = sphTest::makeCase(rotatingDisc, "vortBad");
