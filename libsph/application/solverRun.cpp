@@ -100,6 +100,8 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     const std::string modelName = model->name();
     FluidSolver<D> solver(std::move(particles), setup, std::move(model), info.time, info.step);
     auto functions = makeFunctionObjects<D>(dicts.control, caseDir, info.time);
+    for (auto& fo : functions)
+        if (StageObserver<D>* o = fo->stageObserver()) solver.addStageObserver(o);
 
     std::cout << "sphFoam: " << D << "D, model " << modelName << ", " << solver.fluidCount() << " fluid + "
               << solver.particles().size() - solver.fluidCount() << " wall particles, h = " << setup.h

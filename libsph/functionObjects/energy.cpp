@@ -74,35 +74,118 @@ template <int D> double viscousPower(const SolverView<D>& view)
     return total;
 }
 
+void EnergyIntegrals::add(const StagePowers& p, double weight)
+{
+    nonInertial += weight * p.nonInertial;
+    viscous += weight * p.viscous;
+    enstrophy += weight * p.enstrophy;
+    wall += weight * p.wall;
+    shift += weight * p.shift;
+    if (parts.size() < p.parts.size()) parts.resize(p.parts.size(), 0.0);
+    for (std::size_t k = 0; k < p.parts.size(); ++k) parts[k] += weight * p.parts[k];
+}
+
+void EnergyIntegrals::add(const EnergyIntegrals& o, double factor)
+{
+    nonInertial += factor * o.nonInertial;
+    viscous += factor * o.viscous;
+    enstrophy += factor * o.enstrophy;
+    wall += factor * o.wall;
+    shift += factor * o.shift;
+    if (parts.size() < o.parts.size()) parts.resize(o.parts.size(), 0.0);
+    for (std::size_t k = 0; k < o.parts.size(); ++k) parts[k] += factor * o.parts[k];
+}
+
+namespace {
+
+double numericalSum(const EnergyIntegrals& q, const std::vector<EnergyPart>& parts)
+{
+    double sum = q.wall + q.shift;
+    for (std::size_t k = 0; k < parts.size() && k < q.parts.size(); ++k)
+        if (parts[k].role == EnergyRole::numerical) sum += q.parts[k];
+    return sum;
+}
+
+double partValue(const EnergyIntegrals& q, std::size_t k) { return k < q.parts.size() ? q.parts[k] : 0.0; }
+
+} // namespace
+
 template <int D>
 Energy<D>::Energy(std::string name, const Dictionary& dict, const CaseDirectory& caseDir, double startTime)
-    : name_(std::move(name)), schedule_(readWriteInterval(checkFunctionObjectKeys(dict, {}))),
-      file_(caseDir.root(), name_, startTime, {"EK", "EP", "EC", "Etotal", "PNF", "WNF", "PV", "QV"},
-            {"energy '" + name_ + "': fluid particles, tank frame (numerics.md section 10): EK = 1/2 sum m |u|^2, "
-                                  "EP = -sum m g.r, EC = sum m c0^2 [ln(rho/rho0) + rho0/rho - 1], Etotal = EK + EP + EC",
-             "PNF = -sum m a_tank.u; PV = laminar viscous power (numerics.md section 4) with wall particles at u = 0 "
-             "(not their no-slip ghost velocity); PV = 0 when nu = 0",
-             "WNF, QV: trapezoidal time integrals of PNF, PV between solver steps (from the first row); "
-             "the exact RK-stage integration comes later"})
+    : name_(std::move(name)), root_(caseDir.root()), startTime_(startTime),
+      schedule_(readWriteInterval(checkFunctionObjectKeys(dict, {})))
 {
+}
+
+template <int D> void Energy<D>::open(const SolverView<D>& view)
+{
+    if (view.model) parts_ = view.model->energyParts();
+    std::vector<std::string> columns{"EK", "EP", "EC", "Etotal", "PNF", "WNF", "PV", "QV",
+                                     "Pomega", "Qomega", "PN", "QN", "QNresidual"};
+    std::string partNames;
+    for (const EnergyPart& p : parts_) {
+        if (p.role != EnergyRole::numerical) continue;
+        columns.push_back("PN_" + p.name);
+        columns.push_back("QN_" + p.name);
+        partNames += " " + p.name;
+    }
+    for (const char* extra : {"wall", "shift"}) {
+        columns.push_back(std::string("PN_") + extra);
+        columns.push_back(std::string("QN_") + extra);
+    }
+    file_.emplace(root_, name_, startTime_, columns,
+                  std::vector<std::string>{
+                      "energy '" + name_ + "': fluid particles, tank frame (numerics.md section 10): EK = 1/2 sum m |u|^2, "
+                                           "EP = -sum m g.r, EC = sum m c0^2 [ln(rho/rho0) + rho0/rho - 1], Etotal = EK + EP + EC",
+                      "powers P (W): RK4-weighted means over the step ending at the row (0 in the start row); W, Q (J): their "
+                      "integrals from the start with the RK4 stage weights over every step; dissipations negative",
+                      "PNF = -sum m a_tank.u; PV = sum u.F of the model's viscous term (laminar + eddy, no-slip ghosts); "
+                      "Pomega = -sum rho0 (nu + nuT) |curl u|^2 V (renormalised curl)",
+                      "PN = explicit numerical power = sum of the PN_ columns: the model's numerical parts (" +
+                          (partNames.empty() ? std::string(" none") : partNames) +
+                          " ), PN_wall = work of the wall particles' pressure in the centred terms, "
+                          "PN_shift = -sum m g.du (particles moving with u + du)",
+                      "QNresidual = Etotal - Etotal(start) - WNF - QV (the same Q_N as the residual of the balance)"});
+}
+
+template <int D> void Energy<D>::stage(const StageState<D>& state)
+{
+    if (state.stage == 0) {
+        step_ = EnergyIntegrals{};
+        stepPending_ = false;
+    }
+    step_.add(powers_.compute(state), state.weight);
+    stepPending_ = state.stage == 3;
 }
 
 template <int D> void Energy<D>::execute(const SolverView<D>& view)
 {
+    if (!file_) open(view);
     const EnergyTerms e = energyTerms(view);
-    const double pv = viscousPower(view);
-    if (started_) {
-        const double dt = view.time - lastTime_;
-        workNF_ += 0.5 * (lastPNF_ + e.nonInertialPower) * dt;
-        dissipationV_ += 0.5 * (lastPV_ + pv) * dt;
+    const double total = e.kinetic + e.potential + e.elastic;
+    if (!started_) {
+        started_ = true;
+        startEnergy_ = total;
     }
-    started_ = true;
-    lastTime_ = view.time;
-    lastPNF_ = e.nonInertialPower;
-    lastPV_ = pv;
+    if (stepPending_) {
+        total_.add(step_);
+        lastMean_ = EnergyIntegrals{};
+        if (view.dt > 0.0) lastMean_.add(step_, 1.0 / view.dt);
+        stepPending_ = false;
+    }
     if (!schedule_.due(view.time)) return;
-    file_.write(view.time, {e.kinetic, e.potential, e.elastic, e.kinetic + e.potential + e.elastic,
-                            e.nonInertialPower, workNF_, pv, dissipationV_});
+    const double qn = numericalSum(total_, parts_);
+    row_ = {e.kinetic, e.potential, e.elastic, total,
+            lastMean_.nonInertial, total_.nonInertial, lastMean_.viscous, total_.viscous,
+            lastMean_.enstrophy, total_.enstrophy, numericalSum(lastMean_, parts_), qn,
+            total - startEnergy_ - total_.nonInertial - total_.viscous};
+    for (std::size_t k = 0; k < parts_.size(); ++k) {
+        if (parts_[k].role != EnergyRole::numerical) continue;
+        row_.push_back(partValue(lastMean_, k));
+        row_.push_back(partValue(total_, k));
+    }
+    row_.insert(row_.end(), {lastMean_.wall, total_.wall, lastMean_.shift, total_.shift});
+    file_->write(view.time, row_);
 }
 
 template EnergyTerms energyTerms<2>(const SolverView<2>&);

@@ -1,11 +1,16 @@
 // Energy<D>: the mechanical and elastic energy of the fluid and the powers of the balance of
-// numerics.md section 10 (controlDict `functions { name { type energy; } }`).
+// numerics.md section 10 (controlDict `functions { name { type energy; } }`), integrated over
+// the solver's RK4 stages.
 #pragma once
 #include "functionObjects/datFile.hpp"
+#include "functionObjects/energyPowers.hpp"
 #include "functionObjects/functionObject.hpp"
 #include "functionObjects/sampleSchedule.hpp"
 
+#include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace sph {
 
@@ -31,26 +36,49 @@ template <int D> [[nodiscard]] EnergyTerms energyTerms(const SolverView<D>& view
 // fluid), which the view does not carry. 0 when nu = 0.
 template <int D> [[nodiscard]] double viscousPower(const SolverView<D>& view);
 
-// Columns EK EP EC Etotal PNF WNF PV QV. WNF and QV integrate PNF and PV over time with the
-// trapezoidal rule between successive calls (every solver step, also between rows); exact
-// integration with the RK4 stage weights (numerics.md section 10) is to come from the solver.
-template <int D> class Energy : public FunctionObject<D> {
+// The time integrals of the stage powers (functionObjects/energyPowers.hpp), accumulated with the
+// RK4 weights: sum over steps and stages of b_s dt P_s.
+struct EnergyIntegrals {
+    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, wall = 0.0, shift = 0.0;
+    std::vector<double> parts;
+
+    void add(const StagePowers& p, double weight);
+    void add(const EnergyIntegrals& other, double factor = 1.0);
+};
+
+// Columns EK EP EC Etotal PNF WNF PV QV Pomega Qomega PN QN QNresidual, then PN_<part> QN_<part>
+// for each numerical energy part of the model, then PN_wall QN_wall PN_shift QN_shift
+// (docs/case-format.md "As implemented"). EK EP EC Etotal at the row's time; the P columns are the
+// powers averaged over the step that ended at the row's time (sum_s b_s P_s; 0 in the start row);
+// the Q and W columns their time integrals from the start, over every step (not only the rows),
+// exact to the order of the RK4 state (numerics.md section 10); QNresidual = Etotal - Etotal(start) - WNF - QV.
+// The stage integration runs only when the solver calls stage() (the run registers the object).
+template <int D> class Energy : public FunctionObject<D>, public StageObserver<D> {
 public:
     Energy(std::string name, const Dictionary& dict, const CaseDirectory& caseDir, double startTime);
 
     [[nodiscard]] const std::string& name() const override { return name_; }
     void execute(const SolverView<D>& view) override;
+    [[nodiscard]] StageObserver<D>* stageObserver() override { return this; }
+    void stage(const StageState<D>& state) override;
+
+    [[nodiscard]] const EnergyIntegrals& integrals() const { return total_; }
 
 private:
+    void open(const SolverView<D>& view);
+
     std::string name_;
+    std::filesystem::path root_;
+    double startTime_;
     SampleSchedule schedule_;
-    DatFile file_;
+    std::optional<DatFile> file_;
+    std::vector<EnergyPart> parts_;
+    EnergyPowers<D> powers_;
+    EnergyIntegrals step_, total_, lastMean_;
+    bool stepPending_ = false;
     bool started_ = false;
-    double lastTime_ = 0.0;
-    double lastPNF_ = 0.0;
-    double lastPV_ = 0.0;
-    double workNF_ = 0.0;
-    double dissipationV_ = 0.0;
+    double startEnergy_ = 0.0;
+    std::vector<double> row_;
 };
 
 } // namespace sph

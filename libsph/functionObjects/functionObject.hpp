@@ -2,6 +2,7 @@
 // writing a time series postProcessing/<name>/<startTime>/<name>.dat. Each runs only when listed.
 #pragma once
 #include "solver/solverView.hpp"
+#include "solver/stageObserver.hpp"
 
 #include <memory>
 #include <string>
@@ -19,6 +20,9 @@ public:
     // Called once with the start state and then after every step; an object with a
     // `writeInterval` samples when the time has passed its next sampling time.
     virtual void execute(const SolverView<D>& view) = 0;
+    // An object that integrates over the RK stages (energy) returns itself; the run registers
+    // it with the solver. Others: null, and the solver's stages pay nothing for them.
+    [[nodiscard]] virtual StageObserver<D>* stageObserver() { return nullptr; }
 };
 
 // Builds the objects of the `functions` sub-dictionary of system/controlDict (absent: none).

@@ -1,9 +1,11 @@
 // Model<D, Terms...>: a model is a composition of terms, chosen once per run. Its pair loop
-// is one fold over exactly these terms (architecture.md), gathered per fluid particle and
-// parallelised over particles with OpenMP (no write races).
+// is one fold over exactly these terms (architecture.md, models/pairLoop.hpp). On request (the
+// energy budget only) the same terms are evaluated part by part.
 #pragma once
 #include "kernel/wendlandC2.hpp"
+#include "models/energyRole.hpp"
 #include "models/needs.hpp"
+#include "models/pairLoop.hpp"
 #include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
 #include "operators/shiftingVelocity.hpp"
@@ -13,6 +15,7 @@
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 namespace sph {
 
@@ -25,6 +28,14 @@ public:
     // model's terms; the body force is added by the caller.
     virtual void rates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                        const WendlandC2<D>& kernel, Rates<D>& out) const = 0;
+
+    // Energy diagnostics (numerics.md section 10; run only by an `energy` function object): the
+    // model's terms as energy parts (models/energyRole.hpp), whose rates add up to rates().
+    [[nodiscard]] virtual std::vector<EnergyPart> energyParts() const = 0;
+    // out (resized to energyParts().size(), each to f.size) gets each part's rates, fluid
+    // particles only, from one neighbour pass with the same stage fields as rates().
+    virtual void partRates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
+                           const WendlandC2<D>& kernel, std::vector<Rates<D>>& out) const = 0;
 
     // The constants of the per-particle pre-passes the model's needs ask for.
     struct Constants {
@@ -40,8 +51,14 @@ private:
 };
 
 template <int D, class... Terms> class Model final : public ModelBase<D> {
+    using Parts = decltype(std::tuple_cat(energyPartsOf(std::declval<const Terms&>())...));
+
 public:
-    explicit Model(std::string name, Terms... terms) : name_(std::move(name)), terms_(std::move(terms)...) {}
+    explicit Model(std::string name, Terms... terms)
+        : name_(std::move(name)), terms_(std::move(terms)...),
+          parts_(std::apply([](const Terms&... t) { return std::tuple_cat(energyPartsOf(t)...); }, terms_))
+    {
+    }
 
     [[nodiscard]] const std::string& name() const override { return name_; }
     [[nodiscard]] Needs needs() const override { return (Needs::none | ... | Terms::needs); }
@@ -49,41 +66,34 @@ public:
     void rates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                const WendlandC2<D>& kernel, Rates<D>& out) const override
     {
-        rates(f, positions, cells, kernel, out, std::index_sequence_for<Terms...>{});
+        foldPairs<D, false>(terms_, f, positions, cells, kernel, &out, std::index_sequence_for<Terms...>{});
+    }
+
+    [[nodiscard]] std::vector<EnergyPart> energyParts() const override
+    {
+        return partList(std::make_index_sequence<std::tuple_size_v<Parts>>{});
+    }
+
+    void partRates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
+                   const WendlandC2<D>& kernel, std::vector<Rates<D>>& out) const override
+    {
+        out.resize(std::tuple_size_v<Parts>);
+        for (Rates<D>& r : out)
+            if (r.dudt.size() != f.size) r.resize(f.size);
+        foldPairs<D, true>(parts_, f, positions, cells, kernel, out.data(),
+                           std::make_index_sequence<std::tuple_size_v<Parts>>{});
     }
 
 private:
-    static constexpr bool wantsKernelValue = has((Needs::none | ... | Terms::needs), Needs::kernelValue);
-    static constexpr bool wantsInverseDistance = has((Needs::none | ... | Terms::needs), Needs::inverseDistance);
-
-    template <std::size_t... I>
-    void rates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
-               const WendlandC2<D>& kernel, Rates<D>& out, std::index_sequence<I...>) const
+    template <std::size_t... I> static std::vector<EnergyPart> partList(std::index_sequence<I...>)
     {
-        const auto n = static_cast<std::ptrdiff_t>(f.size);
-        const double support2 = kernel.supportSquared();
-        const double eta2 = pairEta2OverH2 * kernel.h() * kernel.h();
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t k = 0; k < n; ++k) {
-            const auto i = static_cast<std::size_t>(k);
-            if (f.kind[i] != Kind::fluid) continue;
-            std::tuple<typename Terms::Sum...> sums{};
-            cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
-                if (r2 >= support2 || j == i) return;
-                const double r = std::sqrt(r2);
-                PairGeometry<D> g{j, rij, r2, kernel.gradientFactor(r) * rij, 0.0, 0.0};
-                if constexpr (wantsKernelValue) g.w = kernel.value(r);
-                if constexpr (wantsInverseDistance) g.invR2 = 1.0 / (r2 + eta2);
-                (std::get<I>(terms_).pair(f, i, g, std::get<I>(sums)), ...);
-            });
-            out.dudt[i].setZero();
-            out.drhodt[i] = 0.0;
-            (std::get<I>(terms_).finish(f, i, std::get<I>(sums), out), ...);
-        }
+        return {EnergyPart{energyNameOf<std::tuple_element_t<I, Parts>>(),
+                           energyRoleOf<std::tuple_element_t<I, Parts>>()}...};
     }
 
     std::string name_;
     std::tuple<Terms...> terms_;
+    Parts parts_;
 };
 
 } // namespace sph

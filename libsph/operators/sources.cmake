@@ -2,4 +2,5 @@ list(APPEND SPH_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/renormalisation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shiftingVelocity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/freeSurface.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vorticity.cpp
 )

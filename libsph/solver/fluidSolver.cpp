@@ -95,7 +95,8 @@ template <int D> void FluidSolver<D>::evaluate(double t)
     fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, fluid, gEff);
     for (std::size_t i = 0; i < n; ++i) volume_[i] = set_.mass[i] / set_.density[i];
 
-    StageFields<D> f;
+    StageFields<D>& f = stageFields_;
+    f = StageFields<D>{};
     f.size = n;
     f.position = set_.position.data();
     f.velocity = set_.velocity.data();
@@ -141,6 +142,7 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     try {
         for (int s = 0; s < 4; ++s) {
             if (s > 0) evaluate(t0 + rk4::c[s] * dt);
+            if (!observers_.empty()) notifyObservers(s, t0 + rk4::c[s] * dt, rk4::b[s] * dt);
             const double b = rk4::b[s];
             const double a = rk4::a[s] * dt;
             // Particles move with u + du in the quasi-Lagrangian models (seed Eq. 1).
@@ -183,6 +185,13 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     ++step_;
     lastDt_ = dt;
     return dt;
+}
+
+template <int D> void FluidSolver<D>::notifyObservers(int stage, double t, double weight) const
+{
+    const StageState<D> state{stage, t, weight, &set_, &stageFields_, &cells_, &kernel_, model_.get(), &setup_.fluid,
+                              frameAcceleration(t)};
+    for (StageObserver<D>* o : observers_) o->stage(state);
 }
 
 template <int D> void FluidSolver<D>::checkState(double t) const
@@ -238,6 +247,7 @@ template <int D> SolverView<D> FluidSolver<D>::view() const
     v.frameAcceleration = frameAcceleration(time_);
     v.h = setup_.h;
     v.dx = setup_.dx;
+    v.model = model_.get();
     return v;
 }
 

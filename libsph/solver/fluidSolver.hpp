@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "models/model.hpp"
 #include "solver/solverView.hpp"
+#include "solver/stageObserver.hpp"
 #include "solver/stagePreparation.hpp"
 #include "time/timeStep.hpp"
 
@@ -55,11 +56,14 @@ public:
     [[nodiscard]] SolverView<D> view() const;
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
+    // Registers an observer of every RK stage (not owned; must outlive the solver's steps).
+    void addStageObserver(StageObserver<D>* observer) { observers_.push_back(observer); }
 
 private:
     void rebuildNeighbours();
     void evaluate(double t);          // rates_ at the current state
     void checkState(double t) const;  // throws SolverFailure on NaN/Inf or a lost particle
+    void notifyObservers(int stage, double t, double weight) const;
     Vec<D> frameAcceleration(double t) const;
 
     ParticleSet<D> set_;
@@ -80,6 +84,8 @@ private:
     Rates<D> rates_;
     std::vector<Vec<D>> r0_, u0_, rAcc_, uAcc_;
     std::vector<double> rho0_, rhoAcc_;
+    StageFields<D> stageFields_;                 // of the last evaluate(), for the observers
+    std::vector<StageObserver<D>*> observers_;
 };
 
 } // namespace sph

@@ -10,6 +10,8 @@
 
 namespace sph {
 
+template <int D> class ModelBase;
+
 template <int D> struct SolverView {
     double time = 0.0;
     std::int64_t step = 0;
@@ -21,6 +23,7 @@ template <int D> struct SolverView {
     Vec<D> frameAcceleration = Vec<D>::Zero();   // a_tank(t); body force is g - a_tank
     double h = 0.0;
     double dx = 0.0;
+    const ModelBase<D>* model = nullptr;     // the model's terms (the energy budget lists its parts)
 };
 
 } // namespace sph

@@ -4,6 +4,7 @@
 // momentum    (rho0/rho_i) [ sum_j (u_j (du_j.grad W) + u_i (du_i.grad W)) V_j  - u_i sum_j (du_j - du_i).grad W V_j ]
 //             (<div(rho u x du)> - u <div(rho du)>, weakly-compressible rho ~ rho0 as in the public delta-LES code).
 #pragma once
+#include "models/energyRole.hpp"
 #include "models/needs.hpp"
 #include "models/stageFields.hpp"
 
@@ -12,6 +13,8 @@ namespace sph {
 template <int D> class AleContinuity {
 public:
     static constexpr Needs needs = Needs::shifting;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "aleContinuity";
     struct Sum {
         double shiftDivergence = 0.0;   // sum (du_j - du_i).gradW V_j
         double massFlux = 0.0;          // sum (rho_j du_j + rho_i du_i).gradW V_j
@@ -34,6 +37,8 @@ public:
 template <int D> class AleMomentum {
 public:
     static constexpr Needs needs = Needs::shifting;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "aleMomentum";
     struct Sum {
         Vec<D> flux = Vec<D>::Zero();   // sum (u_j (du_j.gradW) + u_i (du_i.gradW)) V_j
         double shiftDivergence = 0.0;   // sum (du_j - du_i).gradW V_j

@@ -1,6 +1,7 @@
 // Centred continuity term: d(rho_i)/dt = -rho_i sum_j (u_j - u_i) . grad_i W_ij V_j
 // (numerics.md section 3a, first term). Walls enter with their wall velocity.
 #pragma once
+#include "models/energyRole.hpp"
 #include "models/needs.hpp"
 #include "models/stageFields.hpp"
 
@@ -9,6 +10,8 @@ namespace sph {
 template <int D> class CentredContinuity {
 public:
     static constexpr Needs needs = Needs::none;
+    static constexpr EnergyRole energyRole = EnergyRole::exchange;
+    static constexpr const char* energyName = "centredContinuity";
     struct Sum {
         double divergence = 0.0;
     };

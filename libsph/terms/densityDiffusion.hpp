@@ -5,6 +5,7 @@
 // particles psi_ij = psi_ji and grad_i W_ij = -grad_j W_ji: the pair flux is antisymmetric.
 // (The adaptive delta-LES form below still acts between fluid particles only.)
 #pragma once
+#include "models/energyRole.hpp"
 #include "models/needs.hpp"
 #include "models/stageFields.hpp"
 
@@ -13,6 +14,8 @@ namespace sph {
 template <int D> class DeltaDensityDiffusion {
 public:
     static constexpr Needs needs = Needs::densityGradient | Needs::inverseDistance;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "deltaDiffusion";
     struct Sum {
         double diffusion = 0.0;
     };
@@ -49,6 +52,8 @@ namespace sph {
 template <int D> class AdaptiveDensityDiffusion {
 public:
     static constexpr Needs needs = Needs::densityGradient | Needs::inverseDistance | Needs::adaptiveDiffusivity;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "adaptiveDiffusion";
     struct Sum {
         double diffusion = 0.0;
     };

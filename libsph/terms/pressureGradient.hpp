@@ -2,7 +2,10 @@
 // conservative <grad p>^C_i = sum_j (p_i + p_j) grad_i W_ij V_j, du_i/dt -= <grad p>_i / rho_i.
 // renormalised <grad p>^L_i and the hybrid <grad p>*_i below.
 #pragma once
+#include "models/energyRole.hpp"
 #include "models/needs.hpp"
+
+#include <tuple>
 #include "models/stageFields.hpp"
 
 namespace sph {
@@ -10,6 +13,8 @@ namespace sph {
 template <int D> class ConservativePressureGradient {
 public:
     static constexpr Needs needs = Needs::none;
+    static constexpr EnergyRole energyRole = EnergyRole::exchange;
+    static constexpr const char* energyName = "pressureGradient";
     struct Sum {
         Vec<D> gradient = Vec<D>::Zero();
     };
@@ -33,6 +38,8 @@ namespace sph {
 template <int D> class RenormalisedPressureGradient {
 public:
     static constexpr Needs needs = Needs::renormalisation;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "renormalisedPressureGradient";
     struct Sum {
         Vec<D> difference = Vec<D>::Zero();
     };
@@ -44,6 +51,31 @@ public:
     void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
     {
         out.dudt[i] -= (f.renormalisation[i] * s.difference) / f.density[i];
+    }
+};
+
+// The non-conservative part of the hybrid gradient, <grad p>*_i - <grad p>^C_i: for inner particles
+// (L_i sum_j (p_j - p_i) gradW V_j - sum_j (p_i + p_j) gradW V_j) / rho_i, 0 elsewhere. Not a term
+// of any model: the energy part of HybridPressureGradient that breaks the exact exchange.
+template <int D> class HybridPressureCorrection {
+public:
+    static constexpr Needs needs = Needs::renormalisation | Needs::hybridFlags;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "hybridPressureCorrection";
+    struct Sum {
+        Vec<D> sum = Vec<D>::Zero();
+        Vec<D> difference = Vec<D>::Zero();
+    };
+
+    void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
+    {
+        const Vec<D> w = f.volume[g.j] * g.gradW;
+        s.sum += (f.pressure[i] + f.pressure[g.j]) * w;
+        s.difference += (f.pressure[g.j] - f.pressure[i]) * w;
+    }
+    void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
+    {
+        if (f.renormalisedPressure[i]) out.dudt[i] -= (f.renormalisation[i] * s.difference - s.sum) / f.density[i];
     }
 };
 
@@ -68,6 +100,12 @@ public:
     {
         const Vec<D> gradient = f.renormalisedPressure[i] ? Vec<D>(f.renormalisation[i] * s.difference) : s.sum;
         out.dudt[i] -= gradient / f.density[i];
+    }
+    // Energy parts (models/energyRole.hpp): the conservative gradient, whose power the centred
+    // continuity cancels, and the correction of the inner particles.
+    [[nodiscard]] std::tuple<ConservativePressureGradient<D>, HybridPressureCorrection<D>> energyParts() const
+    {
+        return {};
     }
 };
 

@@ -13,6 +13,7 @@
 // difference, so the powers sum_i (m_i p_i / rho_i^2) Theta^rho_i and sum_i m_i u_i . Theta^u_i are
 // non-positive pair by pair (the energy budget can evaluate them with these terms alone).
 #pragma once
+#include "models/energyRole.hpp"
 #include "models/needs.hpp"
 #include "models/stageFields.hpp"
 #include "terms/slopeLimiter.hpp"
@@ -41,6 +42,8 @@ struct AcousticStarState {
 template <int D, class Limiter> class RiemannDensityDiffusion {
 public:
     static constexpr Needs needs = Limiter::reconstructs ? Needs::densityGradient : Needs::none;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "riemannDensity";
     struct Sum {
         double diffusion = 0.0;
     };
@@ -95,6 +98,8 @@ struct DissipationSwitch {
 template <int D, class Limiter> class RiemannVelocityDiffusion {
 public:
     static constexpr Needs needs = Limiter::reconstructs ? Needs::velocityGradient : Needs::none;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "riemannVelocity";
     struct Sum {
         Vec<D> diffusion = Vec<D>::Zero();
     };

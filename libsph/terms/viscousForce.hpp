@@ -2,6 +2,7 @@
 // du_i/dt = (rho0 / rho_i) K nu sum_j pi_ij grad_i W_ij V_j, pi_ij = u_ij . r_ij / (r^2 + eta^2),
 // K = 2 (d + 2). Walls enter with their no-slip ghost velocity. Left out of a model when nu = 0.
 #pragma once
+#include "models/energyRole.hpp"
 #include "models/needs.hpp"
 #include "models/stageFields.hpp"
 
@@ -10,6 +11,8 @@ namespace sph {
 template <int D> class LaminarViscousForce {
 public:
     static constexpr Needs needs = Needs::inverseDistance;
+    static constexpr EnergyRole energyRole = EnergyRole::viscous;
+    static constexpr const char* energyName = "viscous";
     static constexpr double K = 2.0 * (D + 2);
     struct Sum {
         Vec<D> force = Vec<D>::Zero();
@@ -41,6 +44,8 @@ namespace sph {
 template <int D> class EddyViscousForce {
 public:
     static constexpr Needs needs = Needs::inverseDistance | Needs::eddyViscosity;
+    static constexpr EnergyRole energyRole = EnergyRole::viscous;
+    static constexpr const char* energyName = "viscous";
     static constexpr double K = 2.0 * (D + 2);
     struct Sum {
         Vec<D> force = Vec<D>::Zero();

@@ -1,0 +1,64 @@
+// Stage powers of the energy balance (functionObjects/energyPowers.hpp).
+#include "functionObjects/energyPowers.hpp"
+
+#include "operators/vorticity.hpp"
+
+#include <cstddef>
+
+namespace sph {
+
+double StagePowers::numerical(const std::vector<EnergyPart>& list) const
+{
+    double sum = wall + shift;
+    for (std::size_t k = 0; k < list.size() && k < parts.size(); ++k)
+        if (list[k].role == EnergyRole::numerical) sum += parts[k];
+    return sum;
+}
+
+template <int D> double partPower(const StageFields<D>& f, const std::vector<double>& mass, const Rates<D>& rates)
+{
+    double sum = 0.0;   // serial: reproducible
+    for (std::size_t i = 0; i < f.size; ++i) {
+        if (f.kind[i] != Kind::fluid) continue;
+        const double rho = f.density[i];
+        sum += mass[i] * (f.velocity[i].dot(rates.dudt[i]) + f.pressure[i] / (rho * rho) * rates.drhodt[i]);
+    }
+    return sum;
+}
+
+template <int D> StagePowers EnergyPowers<D>::compute(const StageState<D>& s)
+{
+    const StageFields<D>& f = *s.fields;
+    const ParticleSet<D>& set = *s.particles;
+    const FluidProperties<D>& fluid = *s.fluid;
+    if (parts_.empty()) parts_ = s.model->energyParts();
+    s.model->partRates(f, set.position, *s.cells, *s.kernel, rates_);
+
+    StagePowers p;
+    p.parts.resize(parts_.size());
+    for (std::size_t k = 0; k < parts_.size(); ++k) {
+        p.parts[k] = partPower<D>(f, set.mass, rates_[k]);
+        if (parts_[k].role == EnergyRole::viscous) p.viscous += p.parts[k];
+        if (parts_[k].role == EnergyRole::exchange) p.wall += p.parts[k];
+    }
+    const Mat<D>* G = nullptr;
+    if (fluid.nu > 0.0 || f.eddyViscosity) G = stageVelocityGradient<D>(f, set.position, *s.cells, *s.kernel, L_, gradient_);
+    for (std::size_t i = 0; i < f.size; ++i) {
+        if (f.kind[i] != Kind::fluid) continue;
+        const double m = set.mass[i];
+        p.nonInertial -= m * s.frameAcceleration.dot(f.velocity[i]);
+        if (f.shiftingVelocity) p.shift -= m * fluid.g.dot(f.shiftingVelocity[i]);
+        if (G) {
+            const double nu = fluid.nu + (f.eddyViscosity ? f.eddyViscosity[i] : 0.0);
+            p.enstrophy -= fluid.rho0 * nu * curlSquared<D>(G[i]) * f.volume[i];
+        }
+    }
+    return p;
+}
+
+template double partPower<2>(const StageFields<2>&, const std::vector<double>&, const Rates<2>&);
+template double partPower<3>(const StageFields<3>&, const std::vector<double>&, const Rates<3>&);
+template class EnergyPowers<2>;
+template class EnergyPowers<3>;
+
+} // namespace sph
