@@ -1,0 +1,168 @@
+// The energy budget columns, file, summary and plot (budget.hpp).
+#include "budget.hpp"
+
+#include "case/timeName.hpp"
+#include "core/error.hpp"
+#include "functionObjects/datFile.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ostream>
+
+namespace sph::budget {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& budgetColumns()
+{
+    static const std::vector<std::string> c{"EK",        "EP",        "EC",        "WNF",           "QV",
+                                            "Qomega",    "EFS",       "QN",        "QNresidual",    "EK/dE",
+                                            "EP/dE",     "WNF/dE",    "QV/dE",     "Qomega/dE",     "QN/dE",
+                                            "QNresidual/dE", "Qtotal/dE"};
+    return c;
+}
+
+double Budget::value(std::size_t row, const std::string& column) const
+{
+    const auto& c = budgetColumns();
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if (c[k] == column) return rows[row][k];
+    throw Error("energyBudget: no column " + column);
+}
+
+Budget computeBudget(const EnergyLog& log, double dE)
+{
+    const auto& EK = log.column("EK");
+    const auto& EP = log.column("EP");
+    const auto& EC = log.column("EC");
+    const auto& WNF = log.column("WNF");
+    const auto& QV = log.column("QV");
+    const auto& Qomega = log.column("Qomega");
+    const auto& QN = log.column("QN");
+    Budget b;
+    b.dE = dE;
+    b.time = log.time;
+    const double e0 = EK[0] + EP[0] + EC[0];
+    for (std::size_t k = 0; k < log.time.size(); ++k) {
+        const double residual = EK[k] + EP[k] + EC[k] - e0 - WNF[k] - QV[k];
+        b.rows.push_back({EK[k], EP[k], EC[k], WNF[k], QV[k], Qomega[k], QV[k] - Qomega[k], QN[k], residual,
+                          (EK[k] - EK[0]) / dE, (EP[k] - EP[0]) / dE, WNF[k] / dE, QV[k] / dE, Qomega[k] / dE,
+                          QN[k] / dE, residual / dE, (QV[k] + QN[k]) / dE});
+    }
+    return b;
+}
+
+fs::path writeBudget(const fs::path& caseRoot, const Budget& b, const ReferenceEnergy& ref)
+{
+    char inputs[512];
+    std::snprintf(inputs, sizeof inputs,
+                  "dE = rho L H W (A Omega)^2 / 2 = %.6g J (rho %g, L %g, H %g, W %g from %s; A %g, f %g from %s)", b.dE,
+                  ref.rho0, ref.L, ref.H, ref.W, ref.lengthsFrom.c_str(), ref.amplitude, ref.frequency,
+                  ref.motionFrom.c_str());
+    DatFile file(caseRoot, "energyBudget", b.time.front(), budgetColumns(),
+                 {"energyBudget: [EK+EP](t) - [EK+EP](t0) - WNF = QV + QN (seed Eq. 4, with EC added to both sides' "
+                  "bookkeeping: QNresidual = [EK+EP+EC](t) - [EK+EP+EC](t0) - WNF - QV), QV = Qomega + EFS (Eq. 5)",
+                  "QN: explicit numerical dissipation from the diffusive terms' powers; Qtotal = QV + QN; "
+                  "dissipations negative; EK/dE, EP/dE: changes from t0",
+                  inputs});
+    for (std::size_t k = 0; k < b.time.size(); ++k) file.write(b.time[k], b.rows[k]);
+    return file.path();
+}
+
+namespace {
+
+// Column c of b at time t, linear between rows (clamped to the ends).
+double at(const Budget& b, const std::string& c, double t)
+{
+    if (t <= b.time.front()) return b.value(0, c);
+    for (std::size_t k = 1; k < b.time.size(); ++k) {
+        if (t <= b.time[k]) {
+            const double s = (t - b.time[k - 1]) / (b.time[k] - b.time[k - 1]);
+            return (1.0 - s) * b.value(k - 1, c) + s * b.value(k, c);
+        }
+    }
+    return b.value(b.time.size() - 1, c);
+}
+
+} // namespace
+
+void printSummary(std::ostream& os, const std::string& caseName, const Budget& b, const ReferenceEnergy& ref)
+{
+    char line[256];
+    const std::size_t last = b.time.size() - 1;
+    os << "Energy budget of " << caseName << " from t = " << timeName(b.time.front()) << " to "
+       << timeName(b.time[last]) << " s\n";
+    std::snprintf(line, sizeof line, "  dE = rho L H W (A Omega)^2 / 2 = %.6g J  (rho %g, L %g, H %g, W %g; A %g, f %g Hz)\n",
+                  b.dE, ref.rho0, ref.L, ref.H, ref.W, ref.amplitude, ref.frequency);
+    os << line;
+    const double qtotal = b.value(last, "QV") + b.value(last, "QN");
+    auto share = [&](double q) { return qtotal != 0.0 ? 100.0 * q / qtotal : 0.0; };
+    os << "  at the end (/dE, and share of Qtotal):\n";
+    for (const char* c : {"WNF", "QV", "Qomega", "EFS", "QN", "QNresidual"}) {
+        const double q = b.value(last, c);
+        std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%\n", c, q / b.dE, share(q));
+        os << line;
+    }
+    std::snprintf(line, sizeof line, "    %-11s %12.5g\n    |QN - QNresidual| / dE = %.3g\n", "Qtotal", qtotal / b.dE,
+                  std::abs(b.value(last, "QN") - b.value(last, "QNresidual")) / b.dE);
+    os << line;
+    const double T = ref.period();
+    const int cycles = static_cast<int>(std::floor((b.time[last] - b.time.front()) / T * (1.0 + 1e-9)));
+    if (cycles < 1) return;
+    os << "  per heave period T = " << T << " s (increments /dE):\n";
+    std::snprintf(line, sizeof line, "    %5s %10s %10s %10s %10s %10s %10s %10s\n", "cycle", "t_end", "WNF", "QV",
+                  "Qomega", "EFS", "QN", "Qtotal");
+    os << line;
+    for (int k = 0; k < cycles; ++k) {
+        const double t0 = b.time.front() + k * T, t1 = t0 + T;
+        auto d = [&](const char* c) { return (at(b, c, t1) - at(b, c, t0)) / b.dE; };
+        std::snprintf(line, sizeof line, "    %5d %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g\n", k + 1, t1, d("WNF"),
+                      d("QV"), d("Qomega"), d("EFS"), d("QN"), d("QV") + d("QN"));
+        os << line;
+    }
+}
+
+namespace {
+
+fs::path plotScript()
+{
+    if (const char* root = std::getenv("SPH_ROOT")) {
+        const fs::path p = fs::path(root) / "etc/plot/energyBudget.py";
+        if (fs::exists(p)) return p;
+    }
+    const fs::path p = fs::path(SPH_SOURCE_DIR) / "etc/plot/energyBudget.py";
+    return fs::exists(p) ? p : fs::path();
+}
+
+std::string quoted(const std::string& s)
+{
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+} // namespace
+
+bool plot(std::ostream& os, const std::vector<std::string>& arguments, const fs::path& png)
+{
+    const char* python = "/usr/bin/python3";
+    const fs::path script = plotScript();
+    if (script.empty()) {
+        os << "Skipping the plot: etc/plot/energyBudget.py not found (set SPH_ROOT to the toolkit's source folder)\n";
+        return false;
+    }
+    if (!fs::exists(python) || std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0) {
+        os << "Skipping the plot: /usr/bin/python3 with matplotlib (python3-matplotlib) is needed for "
+           << png.filename().string() << '\n';
+        return false;
+    }
+    std::string command = std::string(python) + " " + quoted(script.string()) + " " + quoted(png.string());
+    for (const std::string& a : arguments) command += " " + quoted(a);
+    command += " 2>&1";
+    if (std::system(command.c_str()) != 0) throw Error("the plot script failed: " + command);
+    os << "Wrote " << png.string() << '\n';
+    return true;
+}
+
+} // namespace sph::budget
