@@ -5,10 +5,12 @@
 #include "functionObjects/conservation.hpp"
 #include "functionObjects/energy.hpp"
 #include "functionObjects/front.hpp"
+#include "solverCase.hpp"
 #include "viewState.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -188,30 +190,79 @@ TEST_CASE("energy: PV equals u.F of the viscous force, wall pairs included", "[f
     CHECK(pv == Approx(viscousPowerFromForce(s)).epsilon(1e-12));
 }
 
-TEST_CASE("energy: the .dat file integrates PNF and PV with the trapezoidal rule", "[functionObjects][energy]")
+// Records the stage powers and their RK-weighted sums, independently of the energy object.
+class PowerLog : public StageObserver<2> {
+public:
+    void stage(const StageState<2>& s) override
+    {
+        const StagePowers p = powers_.compute(s);
+        nonInertial += s.weight * p.nonInertial;
+        viscous += s.weight * p.viscous;
+        enstrophy += s.weight * p.enstrophy;
+        numerical += s.weight * p.numerical(s.model->energyParts());
+        weights += s.weight;
+        ++stages;
+    }
+    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, numerical = 0.0, weights = 0.0;
+    int stages = 0;
+
+private:
+    EnergyPowers<2> powers_;
+};
+
+std::vector<std::string> headerColumns(const fs::path& file)
+{
+    std::ifstream in(file);
+    std::string line, header;
+    while (std::getline(in, line))
+        if (line.rfind("# time", 0) == 0) header = line;
+    std::istringstream words(header.substr(1));
+    std::vector<std::string> names;
+    for (std::string w; words >> w;) names.push_back(w);
+    return names;
+}
+
+TEST_CASE("energy: the .dat file integrates the stage powers with the RK4 weights", "[functionObjects][energy]")
 {
     const fs::path root = freshCase("energy");
-    State s;
-    s.addLattice(6, Vec<2>(0.1, 0.1), Kind::fluid, [](const Vec<2>& x) { return Vec<2>(-x); }, density1000);
-    s.finish();
+    auto solver = sphTest::solverFromText<2>(
+        "dimension 2; dx 0.01; domain { min (0 0); max (0.2 0.2); } walls { layers auto; }"
+        "regions { water { shape box; min (0 0); max (0.2 0.1); pressure hydrostatic; velocity (\"3*y\" 0); } }",
+        "rho0 1000; nu 1e-3; g (0 -9.81); c0 20;", "model deltaSPH;", 1.0, 0.0, [](ParticleSet<2>&) {});
     Energy<2> e("energy", parseDictionary("type energy;", "system/controlDict"), CaseDirectory(root), 0.0);
-    s.frameAcceleration = Vec<2>(0.0, 1.0);
-    const double p0 = energyTerms(s.view()).nonInertialPower, v0 = viscousPower(s.view());
-    e.execute(s.view(0.0));
-    for (Vec<2>& u : s.set.velocity) u *= 2.0;
-    s.frameAcceleration = Vec<2>(0.0, -3.0);
-    const EnergyTerms t1 = energyTerms(s.view());
-    const double v1 = viscousPower(s.view());
-    e.execute(s.view(0.25));
-    const std::vector<double> r = lastRow(root / "postProcessing/energy/0/energy.dat");
-    REQUIRE(r.size() == 9);   // time EK EP EC Etotal PNF WNF PV QV
-    CHECK(r[1] == t1.kinetic);
-    CHECK(r[4] == Approx(t1.kinetic + t1.potential + t1.elastic).epsilon(1e-14));
-    CHECK(r[5] == t1.nonInertialPower);
-    CHECK(r[6] == Approx(0.125 * (p0 + t1.nonInertialPower)).epsilon(1e-14));
-    CHECK(r[7] == v1);
-    CHECK(r[8] == Approx(0.125 * (v0 + v1)).epsilon(1e-14));
-    CHECK(v1 == Approx(4.0 * v0).epsilon(1e-12));   // quadratic in u
+    PowerLog log;
+    solver.addStageObserver(&e);
+    solver.addStageObserver(&log);
+    e.execute(solver.view());
+    const double e0 = [&] { const EnergyTerms t = energyTerms(solver.view()); return t.kinetic + t.potential + t.elastic; }();
+    double elapsed = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        elapsed += solver.advance(1.0);
+        solver.refreshDerivedFields();
+        e.execute(solver.view());
+    }
+    CHECK(log.stages == 12);
+    CHECK(log.weights == Approx(elapsed).epsilon(1e-14));   // b = 1/6 1/3 1/3 1/6 of each dt
+    const fs::path file = root / "postProcessing/energy/0/energy.dat";
+    const std::vector<std::string> names = headerColumns(file);
+    const std::vector<std::string> leading{"time", "EK", "EP", "EC", "Etotal", "PNF", "WNF", "PV", "QV",
+                                           "Pomega", "Qomega", "PN", "QN", "QNresidual"};
+    REQUIRE(names.size() > leading.size());
+    CHECK(std::vector<std::string>(names.begin(), names.begin() + 14) == leading);
+    CHECK(std::find(names.begin(), names.end(), "QN_deltaDiffusion") != names.end());
+    CHECK(std::find(names.begin(), names.end(), "QN_wall") != names.end());
+    const std::vector<double> r = lastRow(file);
+    REQUIRE(r.size() == names.size());
+    auto col = [&](const std::string& n) { return r[std::size_t(std::find(names.begin(), names.end(), n) - names.begin())]; };
+    const EnergyTerms t = energyTerms(solver.view());
+    CHECK(col("EK") == t.kinetic);
+    CHECK(col("WNF") == Approx(log.nonInertial).epsilon(1e-12));
+    CHECK(col("QV") == Approx(log.viscous).epsilon(1e-12));
+    CHECK(col("QV") < 0.0);
+    CHECK(col("Qomega") == Approx(log.enstrophy).epsilon(1e-12));
+    CHECK(col("Qomega") < 0.0);
+    CHECK(col("QN") == Approx(log.numerical).epsilon(1e-12));
+    CHECK(col("QNresidual") == Approx(t.kinetic + t.potential + t.elastic - e0 - col("WNF") - col("QV")).epsilon(1e-9));
     fs::remove_all(root);
 }
 

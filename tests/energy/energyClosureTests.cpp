@@ -1,0 +1,121 @@
+// Closure of the discrete energy balance in short runs (numerics.md section 10): a heaving tank,
+// 20 x 10 particles, the energy function object on the solver's RK stages; the explicit Q_N
+// (the numerical parts' powers + wall pressure work + shift term, integrated with the RK4 weights)
+// against the residual Q_N = Etotal - Etotal(0) - W_NF - Q_V, relative to the energy exchanged W_NF.
+// The measured numbers are printed; the bounds are a few times the measurements.
+#include "case/caseDirectory.hpp"
+#include "dictionary/dictionary.hpp"
+#include "functionObjects/energy.hpp"
+#include "models/modelRegistry.hpp"
+#include "physics/tankMotion.hpp"
+#include "setup/initialState.hpp"
+#include "solver/fluidSolver.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+using sph::Vec;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string setupText = "dimension 2; dx 0.005; domain { min (0 0); max (0.1 0.1); } walls { layers auto; }"
+                              "regions { water { shape box; min (0 0); max (0.1 0.05); pressure hydrostatic; } }";
+const std::string physicalText = "rho0 1000; nu 1e-6; g (0 -9.81); c0 50;";
+
+struct Closure {
+    double workNF = 0.0, explicitQN = 0.0, residualQN = 0.0, viscous = 0.0, wall = 0.0;
+    [[nodiscard]] double mismatch() const { return std::abs(explicitQN - residualQN) / std::abs(workNF); }
+};
+
+// sphFoam's set-up (solverRun.cpp) with the heave of the tutorial, run to endTime with an energy object.
+Closure run(const std::string& schemesText, double endTime, double cfl = 1.0)
+{
+    const auto setup = sph::readSetupSettings<2>(sph::parseDictionary(setupText, "system/caseSetupDict"));
+    const auto fluid = sph::readFluidProperties<2>(sph::parseDictionary(physicalText, "constant/physicalProperties"));
+    const sph::Dictionary schemes = sph::parseDictionary(schemesText, "system/sphSchemes");
+    sph::SetupSummary summary;
+    sph::ParticleSet<2> particles = sph::buildInitialState<2>(setup, fluid, 2.0, summary);
+    sph::SolverSetup<2> s;
+    s.fluid = fluid;
+    s.dx = setup.dx;
+    s.h = 2.0 * setup.dx;
+    s.cfl = cfl;
+    for (int a = 0; a < 2; ++a) {
+        s.boxLo[a] = setup.domainMin[a] - (summary.wallLayers + 1) * setup.dx;
+        s.boxHi[a] = setup.domainMax[a] + (summary.wallLayers + 1) * setup.dx;
+    }
+    const sph::HeaveMotion heave = sph::heaveMotion(
+        sph::readMotionSettings(sph::parseDictionary("type heave; heave { amplitude 0.057; frequency 6.51; decay 0.78; }",
+                                                     "constant/motionProperties")));
+    s.frameAcceleration = [heave](double t) { return Vec<2>(0.0, heave.acceleration(t)); };
+    auto model = sph::makeModel<2>(schemes, fluid, sph::ModelContext{s.h, s.dx});
+    sph::FluidSolver<2> solver(std::move(particles), s, std::move(model), 0.0, 0);
+
+    std::random_device rd;
+    const fs::path root = fs::temp_directory_path() / ("sphFoam-closure-" + std::to_string(rd()));
+    sph::Energy<2> energy("energy", sph::parseDictionary("type energy; writeInterval 1;", "system/controlDict"),
+                          sph::CaseDirectory(root), 0.0);
+    solver.addStageObserver(&energy);
+    energy.execute(solver.view());
+    const sph::EnergyTerms e0 = sph::energyTerms(solver.view());
+    while (solver.time() < endTime * (1.0 - 1e-12)) {
+        solver.advance(endTime);
+        solver.refreshDerivedFields();
+        energy.execute(solver.view());
+    }
+    const sph::EnergyTerms e1 = sph::energyTerms(solver.view());
+    const sph::EnergyIntegrals& q = energy.integrals();
+    const std::vector<sph::EnergyPart> parts = solver.model().energyParts();
+    Closure c;
+    c.workNF = q.nonInertial;
+    c.viscous = q.viscous;
+    c.wall = q.wall;
+    c.explicitQN = q.wall + q.shift;
+    for (std::size_t k = 0; k < parts.size(); ++k)
+        if (parts[k].role == sph::EnergyRole::numerical) c.explicitQN += q.parts[k];
+    c.residualQN = (e1.kinetic + e1.potential + e1.elastic) - (e0.kinetic + e0.potential + e0.elastic) - q.nonInertial -
+                   q.viscous;
+    fs::remove_all(root);
+    std::printf("closure %-40s t %.3g: WNF %.5g QV %.4g QN %.6g QNresidual %.6g (wall %.4g) |QN - QNres| / WNF %.3g\n",
+                schemesText.c_str(), endTime, c.workNF, c.viscous, c.explicitQN, c.residualQN, c.wall, c.mismatch());
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("energy closure: deltaSPH, explicit and residual Q_N agree", "[energy][closure]")
+{
+    const Closure c = run("model deltaSPH;", 0.15);
+    CHECK(c.workNF > 1.0);
+    CHECK(c.explicitQN < 0.0);
+    CHECK(c.mismatch() < 2e-3);
+}
+
+TEST_CASE("energy closure: riemannSPH, explicit and residual Q_N agree", "[energy][closure]")
+{
+    const Closure c = run("model riemannSPH;", 0.15);
+    CHECK(c.explicitQN < 0.0);
+    CHECK(c.mismatch() < 2e-3);
+}
+
+TEST_CASE("energy closure: deltaStarSPH and rhodSPH, explicit and residual Q_N agree", "[energy][closure]")
+{
+    CHECK(run("model deltaStarSPH;", 0.15).mismatch() < 2e-3);
+    CHECK(run("model rhodSPH;", 0.15).mismatch() < 2e-3);
+}
+
+TEST_CASE("energy closure: standardSPH, the residual is the time-integration error and shrinks with dt",
+          "[energy][closure]")
+{
+    // No diffusive term: the explicit Q_N is the wall pressure work alone; the rest of the residual
+    // is RK4's error on the undamped acoustic noise, which falls steeply with the step.
+    const Closure coarse = run("model standardSPH;", 0.05, 1.0);
+    const Closure fine = run("model standardSPH;", 0.05, 0.25);
+    CHECK(coarse.explicitQN == Approx(coarse.wall).epsilon(1e-12));
+    CHECK(fine.mismatch() < 0.25 * coarse.mismatch());
+}
