@@ -32,5 +32,5 @@ endforeach()
 
 # `cmake --install build --prefix P` puts every application in P/bin, runnable from there.
 add_test(NAME "install: applications in prefix/bin run"
-  COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/testInstall' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/testInstall' > /dev/null && for app in caseSetup sphFoam; do '${CMAKE_BINARY_DIR}/testInstall/bin/'$app -help > /dev/null || exit 1; done")
+  COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/testInstall' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/testInstall' > /dev/null && for app in caseSetup sphFoam energyBudget; do '${CMAKE_BINARY_DIR}/testInstall/bin/'$app -help > /dev/null || exit 1; done")
 set_tests_properties("install: applications in prefix/bin run" PROPERTIES LABELS app)

@@ -1,0 +1,143 @@
+// energyBudget as a user runs it on a short, coarse copy of tutorials/heaveSloshing2D: the
+// contract's columns and header, dE from the case dictionaries (and from system/energyBudgetDict),
+// the summary, -compare, and the clear errors (no energy log, no heave motion).
+#include "runTool.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using sphTest::copyTutorial;
+using sphTest::runTool;
+
+namespace {
+
+std::string readText(const fs::path& file)
+{
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// A heave case run for `endTime` with deltaSPH at dx = 0.005 (20 x 10 particles).
+fs::path heaveRun(const std::string& tag, const std::string& model = "deltaSPH")
+{
+    const fs::path c = copyTutorial("heaveSloshing2D", tag);
+    const std::string q = "'" + c.string() + "'";
+    REQUIRE(runTool("caseSetup", "-case " + q + " -noVTK -set dx=0.005").exitCode == 0);
+    const auto r = runTool("sphFoam", "-case " + q + " -noVTK -set endTime=0.04 -set writeInterval=0.02 -set model=" +
+                                          model + " -set les=off");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    return c;
+}
+
+struct Table {
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+};
+
+Table readTable(const fs::path& file)
+{
+    Table t;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("# time", 0) == 0) {
+            std::istringstream w(line.substr(1));
+            for (std::string s; w >> s;) t.columns.push_back(s);
+        } else if (!line.empty() && line[0] != '#') {
+            std::istringstream w(line);
+            std::vector<double> row;
+            for (double v; w >> v;) row.push_back(v);
+            t.rows.push_back(row);
+        }
+    }
+    return t;
+}
+
+double column(const Table& t, std::size_t row, const std::string& name)
+{
+    for (std::size_t k = 0; k < t.columns.size(); ++k)
+        if (t.columns[k] == name) return t.rows.at(row).at(k);
+    FAIL("no column " << name);
+    return 0.0;
+}
+
+} // namespace
+
+TEST_CASE("energyBudget: the contract's columns, dE from the dictionaries, summary", "[apps][energyBudget]")
+{
+    const fs::path c = heaveRun("budget");
+    const auto r = runTool("energyBudget", "-case '" + c.string() + "' -noPlot");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    const fs::path file = c / "postProcessing/energyBudget/0/energyBudget.dat";
+    REQUIRE(fs::exists(file));
+    const Table t = readTable(file);
+    const std::vector<std::string> contract{"time",      "EK",        "EP",        "EC",        "WNF",
+                                            "QV",        "Qomega",    "EFS",       "QN",        "QNresidual",
+                                            "EK/dE",     "EP/dE",     "WNF/dE",    "QV/dE",     "Qomega/dE",
+                                            "QN/dE",     "QNresidual/dE", "Qtotal/dE"};
+    CHECK(t.columns == contract);
+    REQUIRE(t.rows.size() > 10);   // every solver step (the energy object has no writeInterval here)
+    // dE = rho L H W (A Omega)^2 / 2 of the tutorial: rho0 1000, L 0.1, H 0.05, W 1, A 0.057, f 6.51
+    const double aw = 0.057 * 2.0 * std::numbers::pi * 6.51;
+    const double dE = 0.5 * 1000.0 * 0.1 * 0.05 * aw * aw;
+    const std::size_t last = t.rows.size() - 1;
+    CHECK(column(t, last, "WNF") / column(t, last, "WNF/dE") == Approx(dE).epsilon(1e-9));
+    CHECK(column(t, last, "EFS") == Approx(column(t, last, "QV") - column(t, last, "Qomega")).epsilon(1e-12));
+    CHECK(column(t, last, "Qtotal/dE") ==
+          Approx((column(t, last, "QV") + column(t, last, "QN")) / dE).epsilon(1e-9));
+    const double e0 = column(t, 0, "EK") + column(t, 0, "EP") + column(t, 0, "EC");
+    const double e1 = column(t, last, "EK") + column(t, last, "EP") + column(t, last, "EC");
+    CHECK(column(t, last, "QNresidual") ==
+          Approx(e1 - e0 - column(t, last, "WNF") - column(t, last, "QV")).epsilon(1e-9));
+    CHECK(column(t, last, "QN") < 0.0);
+    CHECK(std::abs(column(t, last, "QN") - column(t, last, "QNresidual")) < 0.01 * std::abs(column(t, last, "WNF")));
+    CHECK(readText(file).find("from system/caseSetupDict") != std::string::npos);
+    CHECK(r.output.find("dE = rho L H W (A Omega)^2 / 2 = 13.5") != std::string::npos);
+    CHECK(r.output.find("QNresidual") != std::string::npos);
+
+    // L H W from system/energyBudgetDict: dE scales with them.
+    std::ofstream(c / "system/energyBudgetDict") << "energyBudget { L 0.2; H 0.05; W 2; }\n";
+    const auto r2 = runTool("energyBudget", "-case '" + c.string() + "' -noPlot");
+    INFO(r2.output);
+    REQUIRE(r2.exitCode == 0);
+    const Table t2 = readTable(file);
+    CHECK(column(t2, last, "WNF") / column(t2, last, "WNF/dE") == Approx(4.0 * dE).epsilon(1e-9));
+    CHECK(readText(file).find("from system/energyBudgetDict") != std::string::npos);
+
+    // -compare writes one PNG (or says why not) and each case's budget.
+    fs::remove(c / "system/energyBudgetDict");
+    const auto rc = runTool("energyBudget", "-case '" + c.parent_path().string() + "' -compare '" + c.string() + "' '" +
+                                                c.string() + "'");
+    INFO(rc.output);
+    REQUIRE(rc.exitCode == 0);
+    const bool plotted = fs::exists(c.parent_path() / "energyBudgetCompare.png");
+    CHECK((plotted || rc.output.find("Skipping the plot") != std::string::npos));
+    fs::remove_all(c.parent_path());
+}
+
+TEST_CASE("energyBudget: clear errors without an energy log or a heave motion", "[apps][energyBudget]")
+{
+    const fs::path c = copyTutorial("heaveSloshing2D", "budgetError");
+    const std::string q = "'" + c.string() + "'";
+    const auto noLog = runTool("energyBudget", "-case " + q + " -noPlot");
+    CHECK(noLog.exitCode != 0);
+    CHECK(noLog.output.find("energyBudget: error: no energy log") != std::string::npos);
+    CHECK(noLog.output.find("postProcessing/energy/<startTime>/energy.dat") != std::string::npos);
+
+    // A log but no heave: dE cannot be determined.
+    fs::create_directories(c / "postProcessing/energy/0");
+    std::ofstream(c / "postProcessing/energy/0/energy.dat") << "# time EK EP EC WNF QV Qomega QN\n0 0 1 0 0 0 0 0\n";
+    std::ofstream(c / "constant/motionProperties") << "type none;\n";
+    const auto noHeave = runTool("energyBudget", "-case " + q + " -noPlot");
+    CHECK(noHeave.exitCode != 0);
+    CHECK(noHeave.output.find("heave amplitude A and frequency f") != std::string::npos);
+    fs::remove_all(c.parent_path());
+}
