@@ -55,8 +55,13 @@ TEST_CASE("factory: every type is built, named by its key, with its file in the 
     REQUIRE(objects.size() == 4);
     CHECK(objects[0]->name() == "wallProbe");
     CHECK(objects[3]->name() == "surge");
-    for (const char* name : {"wallProbe", "mass", "energy", "surge"})
+    for (const char* name : {"wallProbe", "mass", "surge"})
         CHECK(fs::exists(c.root / "postProcessing" / name / "0.3" / (std::string(name) + ".dat")));
+    // energy's columns depend on the model's terms: its file is opened at the first execute
+    // (tests/functionObjects/balanceTests.cpp), in the same start-time folder.
+    CHECK(objects[2]->name() == "energy");
+    CHECK(objects[2]->stageObserver() != nullptr);
+    CHECK(objects[0]->stageObserver() == nullptr);
     const auto three = makeFunctionObjects<3>(
         parseDictionary("functions { p { type probes; points ((0 0 0)); } f { type front; direction (0 0 1); } }",
                         "system/controlDict"),
