@@ -16,6 +16,11 @@ option(SPH_NATIVE "Compile with -march=native (not portable)" OFF)
 option(SPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12's -Wrestrict reports std::string concatenations inside libstdc++ (char_traits.h) as
+# overlapping memcpy at -O2/-O3: a known false positive (GCC bug 105329, fixed in GCC 13).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 # std::sqrt and friends need not set errno: lets the compiler use the plain instructions.
 add_compile_options(-fno-math-errno)
 if(SPH_NATIVE)

@@ -1,6 +1,6 @@
 // Vorticity omega = curl u from the renormalised velocity gradient (numerics.md section 2):
 // 2D the scalar omega_z = du_y/dx - du_x/dy, 3D the vector (dw/dy - dv/dz, du/dz - dw/dx, dv/dx - du/dy).
-// Used by the vorticityField utility and, for the enstrophy term of the energy budget, by energyBudget.
+// Used by the vorticityField utility and by the energy function object (enstrophy power).
 #pragma once
 #include "kernel/wendlandC2.hpp"
 #include "models/stageFields.hpp"
@@ -23,6 +23,9 @@ template <int D> inline constexpr int vorticityComponents = D == 2 ? 1 : 3;
     return Vec<3>(G(2, 1) - G(1, 2), G(0, 2) - G(2, 0), G(1, 0) - G(0, 1));
 }
 
+// |curl u|^2 of a velocity gradient.
+template <int D> [[nodiscard]] double curlSquared(const Mat<D>& G) { return curlOf(G).squaredNorm(); }
+
 template <int D> struct VorticityFields {
     // N x vorticityComponents<D>, row-major; walls 0.
     std::vector<double> vorticity;
@@ -37,5 +40,13 @@ template <int D> struct VorticityFields {
 template <int D>
 void computeVorticity(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                       const WendlandC2<D>& kernel, std::vector<Mat<D>>& L, VorticityFields<D>& out);
+
+// The renormalised velocity gradient of an RK stage: f.velocityGradient when the model's pre-passes
+// computed it, otherwise computed here into `gradient` (with `L` as work space; walls enter with
+// their no-slip velocity, as for the LES closure). Returns a pointer to f.size gradients.
+template <int D>
+const Mat<D>* stageVelocityGradient(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
+                                    const CellList<D>& cells, const WendlandC2<D>& kernel, std::vector<Mat<D>>& L,
+                                    std::vector<Mat<D>>& gradient);
 
 } // namespace sph

@@ -6,6 +6,7 @@
 #include "models/model.hpp"
 #include "physics/tankMotion.hpp"
 #include "solver/solverView.hpp"
+#include "solver/stageObserver.hpp"
 #include "solver/stagePreparation.hpp"
 #include "time/timeStep.hpp"
 
@@ -63,13 +64,17 @@ public:
     [[nodiscard]] double fluidForce() const { return fluidForce_; }
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
+    // Registers an observer of every RK stage (not owned; must outlive the solver's steps).
+    void addStageObserver(StageObserver<D>* observer) { observers_.push_back(observer); }
 
 private:
     void rebuildNeighbours();
     void evaluate(double t, int stage, double dt);   // rates_ at the current state (RK stage, step)
     void checkState(double t) const;  // throws SolverFailure on NaN/Inf or a lost particle
+    void notifyObservers(int stage, double t, double weight) const;
     Vec<D> frameAcceleration(double t) const;   // of the accepted state
     double fluidForce_ = 0.0;   // sum m (du/dt + a_tank) . up of the latest stage (TankMotion::stage)
+    Vec<D> stageTankAcceleration_ = Vec<D>::Zero();   // a_tank of the latest evaluated stage
 
     ParticleSet<D> set_;
     SolverSetup<D> setup_;
@@ -89,6 +94,8 @@ private:
     Rates<D> rates_;
     std::vector<Vec<D>> r0_, u0_, rAcc_, uAcc_;
     std::vector<double> rho0_, rhoAcc_;
+    StageFields<D> stageFields_;                 // of the last evaluate(), for the observers
+    std::vector<StageObserver<D>*> observers_;
 };
 
 } // namespace sph
