@@ -42,6 +42,8 @@ void SpringMountedTank::accept(double dt)
     }
     z_ += dt * dz;
     w_ += dt * dw;
+    // The next step's first wall filling takes the accepted state (as a restart from it does).
+    lastAcceleration_ = acceleration(z_, w_, lastForce_);
 }
 
 void SpringMountedTank::reject() {}

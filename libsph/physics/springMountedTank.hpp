@@ -36,7 +36,7 @@ private:
     Parameters p_;
     double z_, w_;              // accepted state
     double lastForce_ = 0.0;          // F of the latest stage
-    double lastAcceleration_ = 0.0;   // d2z/dt2 of the latest stage (the next wall filling's)
+    double lastAcceleration_ = 0.0;   // d2z/dt2 of the latest stage or accepted state (the next wall filling's)
     std::array<double, 4> kz_{}, kw_{};   // stage slopes of the step under way
 };
 

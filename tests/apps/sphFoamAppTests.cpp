@@ -90,6 +90,19 @@ sph::ParticleSet<2> readById(const fs::path& file, sph::StateInfo& info)
 
 const std::string tiny = " -set endTime=0.2 -set writeInterval=0.05";
 
+// The last data row of a .dat file, as numbers.
+std::vector<double> lastRow(const fs::path& file)
+{
+    std::ifstream in(file);
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty() && line[0] != '#') last = line;
+    std::istringstream row(last);
+    std::vector<double> values;
+    for (double v; row >> v;) values.push_back(v);
+    return values;
+}
+
 } // namespace
 
 TEST_CASE("sphFoam writes the time folders, the .pvd and the End line", "[sphFoam]")
@@ -212,5 +225,79 @@ TEST_CASE("sphFoam: a controlDict typo and a case without 0/particles.h5 are one
     CHECK(r.output.find("unknown key 'endTme' in system/controlDict") != std::string::npos);
     CHECK(r.output.find("did you mean 'endTime'?") != std::string::npos);
     CHECK_FALSE(fs::exists(c / "0.25"));
+    fs::remove_all(c.parent_path());
+}
+
+TEST_CASE("sphFoam: an sdof tank is logged, stored with the time folders, and a restart repeats the straight run",
+          "[sphFoam][restart][motion]")
+{
+    // 2000 kg of water per metre in a 500 kg tank, k for a 0.2 s period of the rigid system.
+    const std::string motion = "type sdof; sdof { mass 500; stiffness 2.4674e6; damping 100; initialDisplacement 0.001; }";
+    const fs::path a = setUpCase("sdofA"), b = setUpCase("sdofB");
+    std::ofstream(a / "constant" / "motionProperties") << motion;
+    std::ofstream(b / "constant" / "motionProperties") << motion;
+    auto r = runTool("sphFoam", "-case " + a.string() + tiny);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    r = runTool("sphFoam", "-case " + b.string() + " -set endTime=0.1 -set writeInterval=0.05");
+    REQUIRE(r.exitCode == 0);
+    r = runTool("sphFoam", "-case " + b.string() + tiny);
+    REQUIRE(r.exitCode == 0);
+    for (const char* t : {"0.15", "0.2"}) {
+        sph::StateInfo ia, ib;
+        const auto pa = readById(a / t / "particles.h5", ia);
+        const auto pb = readById(b / t / "particles.h5", ib);
+        INFO("time " << t);
+        REQUIRE(ia.hasTankState);
+        REQUIRE(ib.hasTankState);
+        CHECK(ia.tankDisplacement == ib.tankDisplacement);
+        CHECK(ia.tankVelocity == ib.tankVelocity);
+        CHECK(ia.tankFluidForce == ib.tankFluidForce);
+        REQUIRE(pa.size() == pb.size());
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            differ += pa.position[i] == pb.position[i] && pa.velocity[i] == pb.velocity[i] &&
+                              pa.density[i] == pb.density[i]
+                          ? 0
+                          : 1;
+        CHECK(differ == 0);
+    }
+    // The log: time z dzdt d2zdt2 every step; the tank has moved from 1 mm (period ~0.2 s: at
+    // t = 0.2 it is back near +1 mm, damped a little), and the row at 0.2 is the stored state.
+    const fs::path log = a / "postProcessing" / "tankMotion" / "0" / "tankMotion.dat";
+    REQUIRE(fs::exists(log));
+    CHECK(readText(log).find("# time z dzdt d2zdt2") != std::string::npos);
+    const std::vector<double> row = lastRow(log);
+    REQUIRE(row.size() == 4);
+    sph::StateInfo info;
+    (void)readById(a / "0.2" / "particles.h5", info);
+    CHECK(row[0] == Approx(0.2));
+    CHECK(row[1] == info.tankDisplacement);
+    CHECK(row[2] == info.tankVelocity);
+    CHECK(std::abs(row[1]) < 0.0011);
+    fs::remove_all(a.parent_path());
+    fs::remove_all(b.parent_path());
+}
+
+TEST_CASE("sphFoam: a table motion follows its file, and a run past its end stops naming the file", "[sphFoam][motion]")
+{
+    const fs::path c = setUpCase("tableMotion");
+    {
+        std::ofstream table(c / "constant" / "tankMotion.dat");
+        table << "# t z: 1 mm at 5 Hz\n";
+        for (int k = 0; k <= 30; ++k) table << 0.01 * k << ' ' << 1e-3 * std::sin(2.0 * M_PI * 5.0 * 0.01 * k) << '\n';
+    }
+    std::ofstream(c / "constant" / "motionProperties") << "type table; table { file \"constant/tankMotion.dat\"; }";
+    auto r = runTool("sphFoam", "-case " + c.string() + tiny);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    const std::vector<double> row = lastRow(c / "postProcessing" / "tankMotion" / "0" / "tankMotion.dat");
+    REQUIRE(row.size() == 4);
+    CHECK(row[1] == Approx(1e-3 * std::sin(2.0 * M_PI * 5.0 * 0.2)).margin(2e-6));
+    r = runTool("sphFoam", "-case " + c.string() + " -set endTime=0.5 -set writeInterval=0.05");
+    CHECK(r.exitCode != 0);
+    CHECK(r.output.find("tankMotion.dat: time") != std::string::npos);
+    CHECK(r.output.find("outside the table") != std::string::npos);
+    CHECK(fs::exists(c / "0.3" / "particles.h5"));   // written up to the table's end
     fs::remove_all(c.parent_path());
 }
