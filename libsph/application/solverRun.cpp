@@ -93,6 +93,9 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     setup.h = schemes.hdx * setup.dx;
     setup.cfl = control.cfl;
     domainBox<D>(setupSettings, schemes.hdx, setup);
+    setup.wallGuard = schemes.wallGuard && setupSettings.walls;
+    setup.guardLo = setupSettings.domainMin;
+    setup.guardHi = setupSettings.domainMax;
     setup.up = fluid.g.norm() > 0.0 ? Vec<D>(-fluid.g.normalized()) : Vec<D>::Unit(D - 1);
     {
         const TankKinematics restart{info.tankDisplacement, info.tankVelocity, 0.0};
@@ -194,6 +197,10 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     } else {
         std::printf("End: 0 steps: the case is already at endTime %g s\n", control.endTime);
     }
+    if (solver.guardCorrections() > 0)
+        std::printf("Wall guard: %lld corrections (fluid particles put back from beyond a wall face), kinetic "
+                    "energy removed %.4g J\n",
+                    static_cast<long long>(solver.guardCorrections()), solver.guardEnergy());
     return 0;
 }
 

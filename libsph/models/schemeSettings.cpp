@@ -11,7 +11,7 @@ const std::vector<std::string>& modelNames()
 
 const std::vector<std::string>& schemeSettingsKeys()
 {
-    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "les", "shifting", "riemann"};
+    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "les", "shifting", "riemann", "wallGuard"};
     return keys;
 }
 
@@ -21,6 +21,7 @@ SchemeSettings readSchemeSettings(const Dictionary& dict)
     SchemeSettings s;
     if (dict.found("model")) s.model = dict.getChoice("model", modelNames(), "model");
     s.hdx = dict.getOrDefault<double>("hdx", 2.0);
+    if (dict.found("wallGuard")) s.wallGuard = dict.getChoice("wallGuard", {"on", "off"}, "wallGuard setting") == "on";
     if (s.hdx < 1.0 || s.hdx > 4.0)
         dict.fail(dict.entry("hdx").line, "'hdx' (h/dx) must lie in [1, 4], found " + std::to_string(s.hdx));
     return s;

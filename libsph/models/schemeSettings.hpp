@@ -12,6 +12,9 @@ namespace sph {
 struct SchemeSettings {
     std::string model = "deltaSPH";
     double hdx = 2.0;   // h / dx (numerics.md section 1)
+    // wallGuard on|off: a fluid particle found beyond a wall face of the tank at the end of a
+    // step is put back (mirrored) with its velocity into the wall removed (docs/theory.md).
+    bool wallGuard = true;
 };
 
 // The model names of architecture.md, Table I, in that order.

@@ -191,6 +191,7 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
             }
         }
         time_ = lands ? targetTime : t0 + dt;
+        if (setup_.wallGuard) guardWalls();
         checkState(time_);
         if (setup_.tank) setup_.tank->accept(dt);
     } catch (const Error& e) {
@@ -214,6 +215,27 @@ template <int D> void FluidSolver<D>::notifyObservers(int stage, double t, doubl
     const StageState<D> state{stage, t, weight, &set_, &stageFields_, &cells_, &kernel_, model_.get(), &setup_.fluid,
                               stageTankAcceleration_};
     for (StageObserver<D>* o : observers_) o->stage(state);
+}
+
+template <int D> void FluidSolver<D>::guardWalls()
+{
+    for (std::size_t i = 0; i < set_.size(); ++i) {
+        if (set_.kind[i] != Kind::fluid) continue;
+        Vec<D>& r = set_.position[i];
+        Vec<D>& u = set_.velocity[i];
+        for (int a = 0; a < D; ++a) {
+            if (setup_.periodic[a]) continue;
+            const double lo = setup_.guardLo[a], hi = setup_.guardHi[a];
+            const double sign = r[a] < lo ? -1.0 : r[a] > hi ? 1.0 : 0.0;   // outward normal
+            if (sign == 0.0 || !std::isfinite(r[a])) continue;
+            r[a] = sign < 0.0 ? 2.0 * lo - r[a] : 2.0 * hi - r[a];
+            if (sign * u[a] > 0.0) {
+                guardEnergy_ += 0.5 * set_.mass[i] * u[a] * u[a];
+                u[a] = 0.0;
+            }
+            ++guardCorrections_;
+        }
+    }
 }
 
 template <int D> void FluidSolver<D>::checkState(double t) const

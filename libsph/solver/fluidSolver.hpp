@@ -24,6 +24,11 @@ template <int D> struct SolverSetup {
     double cfl = 1.0;
     Vec<D> boxLo = Vec<D>::Zero(), boxHi = Vec<D>::Zero();   // fluid leaving it stops the run
     std::array<bool, D> periodic{};
+    // Wall guard (docs/theory.md): fluid beyond a wall face of the tank interior [guardLo, guardHi]
+    // at the end of a step is mirrored back and its velocity into the wall removed. Off on
+    // periodic axes and without walls.
+    bool wallGuard = false;
+    Vec<D> guardLo = Vec<D>::Zero(), guardHi = Vec<D>::Zero();
     // The tank's motion along `up` (nullptr: at rest); a_tank = acceleration * up.
     std::shared_ptr<TankMotion> tank;
     Vec<D> up = Vec<D>::Unit(D - 1);
@@ -62,6 +67,9 @@ public:
     // The force along up on the fluid from the walls and gravity at the latest RK stage (what a
     // coupled tank motion reacts to); stored with an sdof state for restarts.
     [[nodiscard]] double fluidForce() const { return fluidForce_; }
+    // Wall-guard corrections so far in this run, and the kinetic energy they removed [J].
+    [[nodiscard]] std::int64_t guardCorrections() const { return guardCorrections_; }
+    [[nodiscard]] double guardEnergy() const { return guardEnergy_; }
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
     // Registers an observer of every RK stage (not owned; must outlive the solver's steps).
@@ -71,8 +79,11 @@ private:
     void rebuildNeighbours();
     void evaluate(double t, int stage, double dt);   // rates_ at the current state (RK stage, step)
     void checkState(double t) const;  // throws SolverFailure on NaN/Inf or a lost particle
+    void guardWalls();                // the wall guard of SolverSetup
     void notifyObservers(int stage, double t, double weight) const;
     Vec<D> frameAcceleration(double t) const;   // of the accepted state
+    std::int64_t guardCorrections_ = 0;
+    double guardEnergy_ = 0.0;
     double fluidForce_ = 0.0;   // sum m (du/dt + a_tank) . up of the latest stage (TankMotion::stage)
     Vec<D> stageTankAcceleration_ = Vec<D>::Zero();   // a_tank of the latest evaluated stage
 
