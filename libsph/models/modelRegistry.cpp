@@ -40,10 +40,27 @@ std::unique_ptr<ModelBase<D>> makeModel(const Dictionary& schemes, const FluidPr
     if (name == "deltaStarSPH") {
         // Table I: PST + adaptive (LES) delta diffusion on continuity + hybrid pressure gradient,
         // in the quasi-Lagrangian form (ALE terms).
+        // deltaStarSPH { pressureGradient hybridEnergyConsistent; } (docs/theory.md, "delta*-SPH in
+        // a still tank"): hybrid = seed Eq. 3 as written, hybridEnergyConsistent = its inner form
+        // plus 2 p_i sum grad W V_j (the default), conservative = Eq. 2 C everywhere.
+        std::string gradient = "hybridEnergyConsistent";
+        if (schemes.found("deltaStarSPH")) {
+            const Dictionary& d = schemes.subDict("deltaStarSPH");
+            d.checkKnownKeys({"pressureGradient"});
+            if (d.found("pressureGradient"))
+                gradient = d.getChoice("pressureGradient", {"hybrid", "hybridEnergyConsistent", "conservative"},
+                                       "pressure gradient");
+        }
         const ShiftingSettings shifting = readShiftingSettings(schemes);
-        auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{},
-                                      HybridPressureGradient<D>{}, AdaptiveDensityDiffusion<D>{},
-                                      AleMomentum<D>(fluid.rho0));
+        std::unique_ptr<ModelBase<D>> model;
+        if (gradient == "conservative")
+            model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{},
+                                     ConservativePressureGradient<D>{}, AdaptiveDensityDiffusion<D>{},
+                                     AleMomentum<D>(fluid.rho0));
+        else
+            model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{},
+                                     HybridPressureGradient<D>(gradient == "hybridEnergyConsistent"),
+                                     AdaptiveDensityDiffusion<D>{}, AleMomentum<D>(fluid.rho0));
         const double l = les.lengthOverDx * c.dx;
         model->constants().diffusivityScale2 = (les.Cdelta * l) * (les.Cdelta * l);
         model->constants().shifting = shifting;

@@ -16,6 +16,7 @@ struct ShiftingSettings {
     double R = 0.2;            // anti-clustering coefficient
     double n = 4.0;            // its exponent
     double lengthOverH = 2.0;  // l / h
+    double Uref = 0.0;         // velocity scale Ma c0 = max(Uref, max|u|) [m/s]
 };
 
 // surface / band / normal come from the free-surface detection (numerics.md 6); all null for a

@@ -72,6 +72,7 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         double uMax = 0.0;
         for (std::size_t i = 0; i < n; ++i)
             if (set.kind[i] == Kind::fluid) uMax = std::max(uMax, set.velocity[i].norm());
+        uMax = std::max(uMax, constants.shifting.Uref);
         std::vector<Vec<D>>& du = set.vectorFields["shiftingVelocity"];
         computeShiftingVelocity<D>(f, set.position, cells, kernel, dx, uMax, constants.shifting,
                                    freeSurface_.surface.data(), freeSurface_.band.data(), freeSurface_.normal.data(), du);

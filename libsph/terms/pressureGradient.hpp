@@ -50,6 +50,15 @@ public:
 // Hybrid <grad p>*_i (seed Eq. 3): renormalised for inner particles with Gamma_i >= 0.95,
 // conservative otherwise. Both sums are gathered (one vector add more per pair); the choice is
 // one per particle, in finish.
+//
+// With `restoring` (setting `deltaStarSPH { pressureGradient hybridEnergyConsistent; }`, the
+// default; docs/theory.md "delta*-SPH in a still tank") an inner particle takes
+//     L_i sum_j (p_j - p_i) grad W V_j  +  2 p_i sum_j grad W V_j,
+// i.e. the conservative form with only its difference part renormalised. The centred continuity
+// is the negative adjoint of the conservative form (the pressure pair does no work), not of the
+// difference form: with the seed's inner form alone the pair injects 2 sum_i V_i p_i u_i . S_i,
+// S_i = sum_j grad W V_j (non-zero where the particles are disordered, multiplied by the full
+// hydrostatic p_i). The added term removes that source and leaves (L_i - I) <grad p> only.
 template <int D> class HybridPressureGradient {
 public:
     static constexpr Needs needs = Needs::renormalisation | Needs::hybridFlags;
@@ -57,6 +66,8 @@ public:
         Vec<D> sum = Vec<D>::Zero();          // sum_j (p_i + p_j) grad W V_j
         Vec<D> difference = Vec<D>::Zero();   // sum_j (p_j - p_i) grad W V_j
     };
+
+    explicit HybridPressureGradient(bool restoring = false) : restoring_(restoring) {}
 
     void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
     {
@@ -66,9 +77,16 @@ public:
     }
     void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
     {
-        const Vec<D> gradient = f.renormalisedPressure[i] ? Vec<D>(f.renormalisation[i] * s.difference) : s.sum;
+        Vec<D> gradient = s.sum;
+        if (f.renormalisedPressure[i]) {
+            gradient = f.renormalisation[i] * s.difference;
+            if (restoring_) gradient += s.sum - s.difference;   // 2 p_i sum_j grad W V_j
+        }
         out.dudt[i] -= gradient / f.density[i];
     }
+
+private:
+    bool restoring_;
 };
 
 } // namespace sph

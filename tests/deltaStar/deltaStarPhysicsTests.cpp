@@ -4,6 +4,9 @@
 #include "latticeScene.hpp"
 #include "models/lesSettings.hpp"
 #include "models/modelRegistry.hpp"
+#include "core/error.hpp"
+#include "dictionary/dictionary.hpp"
+#include "physics/fluidProperties.hpp"
 #include "setup/initialState.hpp"
 #include "solver/fluidSolver.hpp"
 #include "solver/stagePreparation.hpp"
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <string>
 
 using sph::Kind;
 using sph::Vec;
@@ -118,36 +122,34 @@ const char* activeLimit(const Limits& l)
     return m == l.acoustic ? "acoustic" : m == l.viscous ? "viscous/diffusive" : "body force";
 }
 
-} // namespace
-
-// KNOWN FAILING, hidden from the CTest run ([.]) until deltaStarSPH is fixed (issue delta*-SPH):
-// the volume drift passes (0.045 %), but max |u| grows from 0.06 to 0.66 m/s over the 5000 steps
-// and particles end inside the wall layers. Run it by name to check a fix.
-TEST_CASE("deltaStarSPH still-water tank: volume drift below 0.1 % over 5000 steps, no particle lost, no spurious flow",
-          "[.][deltaStar][physics][hydrostatic][knownFailing]")
+// The still-water tank of tutorials/hydrostatic2D, H = 1 m in a 1.5 m wide tank, c0 = 10 sqrt(g H),
+// at H/dx = 1/dx, run for `steps` steps with `extraSchemes` appended to the deltaStarSPH schemes;
+// the checks are the issue's: volume drift below 0.1 %, no particle lost or out of the tank, no
+// spurious flow. DS_DIAG=1 in the environment prints the fastest particle every 250 steps.
+void stillTank(double dx, int steps, const std::string& extraSchemes, bool expectPass)
 {
-    // tutorials/hydrostatic2D coarsened to H/dx = 10 (the coarsest resolution the existing
-    // still-tank test uses; a kernel support of 4 dx leaves 2 rows of fully supported interior
-    // below the surface band): H = 1 m in a 1.5 m wide tank, c0 = 10 sqrt(g H).
-    const double H = 1.0, g = 9.81, dx = 0.1, width = 1.5;
+    const double H = 1.0, g = 9.81, width = 1.5;
     CaseText c;
-    c.setup = "dimension 2; dx 0.1; domain { min (0 0); max (1.5 1.5); } walls { layers auto; }"
-              "regions { water { shape box; min (0 0); max (1.5 1); pressure hydrostatic; } }";
+    char setup[256];
+    std::snprintf(setup, sizeof setup,
+                  "dimension 2; dx %.17g; domain { min (0 0); max (1.5 1.5); } walls { layers auto; }"
+                  "regions { water { shape box; min (0 0); max (1.5 1); pressure hydrostatic; } }",
+                  dx);
+    c.setup = setup;
     c.physical = "rho0 1000; nu 1e-6; g (0 -9.81); c0 31.3;";
-    c.schemes = "model deltaStarSPH; hdx 2; les { Cs 0.12; }";
+    c.schemes = "model deltaStarSPH; hdx 2; les { Cs 0.12; } " + extraSchemes;
     auto solver = makeSolver(c);
     const double uRef = std::sqrt(g * H);
     const double volume0 = fluidVolume(solver.particles());
     const std::size_t fluid0 = solver.fluidCount();
 
-    const int steps = 5000, settledFrom = 4000;
+    const int settledFrom = steps - steps / 5;
     double peakU = 0.0, settledU = 0.0, worstDrift = 0.0, minDt = 1e9;
     for (int step = 0; step < steps; ++step) {
         minDt = std::min(minDt, solver.advance(1e9));
         const double u = fastest(solver.particles());
         peakU = std::max(peakU, u);
         if (step >= settledFrom) settledU = std::max(settledU, u);
-        // DS_DIAG=1 in the environment: the fastest particle every 250 steps (where spurious flow starts).
         if (std::getenv("DS_DIAG") && step % 250 == 0) {
             const sph::ParticleSet<2>& q = solver.particles();
             std::size_t w = 0;
@@ -175,12 +177,24 @@ TEST_CASE("deltaStarSPH still-water tank: volume drift below 0.1 % over 5000 ste
         left = std::min(left, p.position[i][0]);
         right = std::max(right, p.position[i][0]);
     }
-    std::printf("[deltaStar tank] %d steps, t = %.2f s, min dt = %.3e s: volume drift %.3e (worst %.3e), peak max|u| = "
-                "%.4f sqrt(gH), settled %.4f sqrt(gH), x in [%.3f, %.3f], y in [%.3f, %.3f]\n",
-                steps, solver.time(), minDt, drift, worstDrift, peakU / uRef, settledU / uRef, left, right, lowest,
-                highest);
+    std::printf("[deltaStar tank] H/dx %.0f, '%s', %d steps, t = %.2f s, min dt = %.3e s: volume drift %.3e (worst "
+                "%.3e), peak max|u| = %.4f sqrt(gH), settled %.4f sqrt(gH), x in [%.3f, %.3f], y in [%.3f, %.3f]\n",
+                H / dx, extraSchemes.c_str(), steps, solver.time(), minDt, drift, worstDrift, peakU / uRef,
+                settledU / uRef, left, right, lowest, highest);
     INFO("t = " << solver.time() << " s, volume drift " << drift << " (worst sampled " << worstDrift
                 << "), peak max|u| / sqrt(gH) = " << peakU / uRef << ", settled " << settledU / uRef);
+    // Bounds from the physics, as in tests/solver/conservationTests.cpp: a particle left unsupported
+    // over dx/2 would reach sqrt(g dx) = 0.32 sqrt(gH) at H/dx = 10; the start-up imbalance of the top
+    // layer (continuum, not discrete, equilibrium) moves particles at a fraction of that. The shifting
+    // moves the particles relative to the fluid (|du| <= Umax/2), not the fluid itself, so the same
+    // bounds apply: peak below 0.1 sqrt(gH), and below 0.05 sqrt(gH) in the last fifth of the run.
+    const bool pass = worstDrift < 1e-3 && solver.fluidCount() == fluid0 && lowest > 0.0 && left > 0.0 &&
+                      right < width && highest < H + 0.5 * dx && peakU < 0.1 * uRef && settledU < 0.05 * uRef;
+    if (!expectPass) {
+        // A record of a known failure (the seed's hybrid form, docs/theory.md): it still fails.
+        CHECK_FALSE(pass);
+        return;
+    }
     // The issue's requirement: sum m/rho within 0.1 % over the run (sampled every 50 steps).
     CHECK(worstDrift < 1e-3);
     // No particle lost or out of the tank (checkState would also throw).
@@ -189,13 +203,79 @@ TEST_CASE("deltaStarSPH still-water tank: volume drift below 0.1 % over 5000 ste
     CHECK(left > 0.0);
     CHECK(right < width);
     CHECK(highest < H + 0.5 * dx);
-    // Bounds from the physics, as in tests/solver/conservationTests.cpp: a particle left unsupported
-    // over dx/2 would reach sqrt(g dx) = 0.32 sqrt(gH); the start-up imbalance of the top layer
-    // (continuum, not discrete, equilibrium) moves particles at a fraction of that. The shifting
-    // moves the particles relative to the fluid (|du| <= Umax/2), not the fluid itself, so the same
-    // bounds apply: peak below 0.1 sqrt(gH), and below 0.05 sqrt(gH) in the last 1000 steps.
     CHECK(peakU < 0.1 * uRef);
     CHECK(settledU < 0.05 * uRef);
+}
+
+} // namespace
+
+// H/dx = 10 (the coarsest resolution the existing still-tank test uses; a kernel support of 4 dx
+// leaves 2 rows of fully supported interior below the surface band), 5000 steps (t = 32 s), with
+// the default pressure gradient hybridEnergyConsistent: peak 0.056, settled 0.009 sqrt(gH).
+TEST_CASE("deltaStarSPH still-water tank: volume drift below 0.1 % over 5000 steps, no particle lost, no spurious flow",
+          "[deltaStar][physics][hydrostatic]")
+{
+    stillTank(0.1, 5000, "", true);
+}
+
+// Hidden ([.]): about 4 times the cost of the one above; run it by name, deltaStarPhysicsTests
+// "[hydrostatic][fine]". Peak 0.040, settled 0.006 sqrt(gH).
+TEST_CASE("deltaStarSPH still-water tank at H/dx = 20 (5000 steps): no spurious flow",
+          "[.][deltaStar][physics][hydrostatic][fine]")
+{
+    stillTank(0.05, 5000, "", true);
+}
+
+// KNOWN FAILING by design, hidden ([.]): the seed's Eq. 3 as written (`pressureGradient hybrid`),
+// the renormalised difference form alone for the inner particles. The pressure pair then injects
+// 2 sum V_i p_i u_i . S_i (docs/theory.md, "delta*-SPH in a still tank"): max |u| reaches 0.26
+// sqrt(gH) and particles end inside the floor. The check is that it still fails.
+TEST_CASE("deltaStarSPH still-water tank with the seed's hybrid gradient develops spurious flow (record)",
+          "[.][deltaStar][physics][hydrostatic][knownFailing]")
+{
+    stillTank(0.1, 5000, "deltaStarSPH { pressureGradient hybrid; }", false);
+}
+
+// The deltaStarSPH settings: pressure-gradient choice and the shifting reference velocity.
+TEST_CASE("deltaStarSPH settings: pressureGradient choices, shifting Uref; bad values are one clear message",
+          "[deltaStar][settings]")
+{
+    const auto fluid = sph::readFluidProperties<2>(
+        sph::parseDictionary("rho0 1000; nu 0; g (0 -9.81); c0 20;", "constant/physicalProperties"));
+    const sph::ModelContext context{0.2, 0.1};
+    auto make = [&](const std::string& text) {
+        return sph::makeModel<2>(sph::parseDictionary(text, "system/sphSchemes"), fluid, context);
+    };
+    auto message = [&](const std::string& text) -> std::string {
+        try {
+            (void)make(text);
+        } catch (const sph::Error& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    for (const char* g : {"hybrid", "hybridEnergyConsistent", "conservative"}) {
+        const auto model = make(std::string("model deltaStarSPH; deltaStarSPH { pressureGradient ") + g + "; }");
+        CHECK(model->name() == "deltaStarSPH");
+        // The hybrid forms need the free-surface flags, the conservative one does not.
+        CHECK(sph::has(model->needs(), sph::Needs::hybridFlags) == (std::string(g) != "conservative"));
+    }
+    CHECK(make("model deltaStarSPH;")->constants().shifting.Uref == 0.0);
+    CHECK(make("model deltaStarSPH; shifting { Uref 0.5; }")->constants().shifting.Uref == 0.5);
+
+    const std::string bad = message("model deltaStarSPH;\ndeltaStarSPH\n{\n    pressureGradient renormalised;\n}\n");
+    INFO(bad);
+    CHECK(bad.find("system/sphSchemes") != std::string::npos);
+    CHECK(bad.find("line 4") != std::string::npos);
+    CHECK(bad.find("'renormalised'") != std::string::npos);
+    for (const char* valid : {"hybrid", "hybridEnergyConsistent", "conservative"})
+        CHECK(bad.find(valid) != std::string::npos);
+    const std::string typo = message("model deltaStarSPH; deltaStarSPH { presureGradient hybrid; }");
+    INFO(typo);
+    CHECK(typo.find("presureGradient") != std::string::npos);
+    const std::string negative = message("model deltaStarSPH; shifting { Uref -1; }");
+    INFO(negative);
+    CHECK(negative.find("Uref") != std::string::npos);
 }
 
 // Hidden ([.]): minutes on one core, beyond the ~20 s budget of the suite; run it by name,

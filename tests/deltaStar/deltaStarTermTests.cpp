@@ -5,10 +5,12 @@
 #include "models/lesSettings.hpp"
 #include "operators/shiftingVelocity.hpp"
 #include "terms/aleTerms.hpp"
+#include "terms/continuity.hpp"
 #include "terms/pressureGradient.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -354,4 +356,78 @@ TEST_CASE("ALE terms vanish for du = 0 and match the hand sums for a uniform du"
         CHECK(p.rates.dudt[i].norm() <= 1e-12 * scale);
     }
     CHECK(interior > 100);
+}
+
+// The pressure pair (pressure gradient + centred continuity) does the work
+// P = sum m u.du/dt + sum m p/rho^2 drho/dt (docs/theory.md, "delta*-SPH in a still tank").
+namespace {
+
+template <class Gradient> double pressurePairPower(Block& b, Gradient gradient)
+{
+    b.evaluate(sph::CentredContinuity<2>{}, gradient);
+    double power = 0.0;
+    for (std::size_t i = 0; i < b.set.size(); ++i) {
+        const double m = b.set.mass[i], rho = b.set.density[i];
+        power += m * b.set.velocity[i].dot(b.rates.dudt[i]) + m * b.set.pressure[i] / (rho * rho) * b.rates.drhodt[i];
+    }
+    return power;
+}
+
+} // namespace
+
+TEST_CASE("energy-consistent hybrid gradient: inner particles add 2 p_i sum grad W V_j; with L = I the pressure pair "
+          "does no work, the seed's inner form does 2 sum V p u.S",
+          "[deltaStar][pressureGradient]")
+{
+    Block b(20, 20, 0.2, 5u);
+    randomise(b, 9u);
+    std::mt19937 rng(4u);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    for (std::size_t i = 0; i < b.set.size(); ++i) b.set.pressure[i] = 2000.0 + 800.0 * uniform(rng);
+    b.renormalise();
+    b.flags.resize(b.set.size());
+    for (std::size_t i = 0; i < b.set.size(); ++i) b.flags[i] = (b.set.id[i] % 3 == 0) ? 1 : 0;
+
+    b.evaluate(sph::HybridPressureGradient<2>(true));
+    const std::vector<Vec<2>> consistent = b.rates.dudt;
+    b.evaluate(sph::HybridPressureGradient<2>(false));
+    const std::vector<Vec<2>> seed = b.rates.dudt;
+    b.evaluate(sph::ConservativePressureGradient<2>{});
+    const std::vector<Vec<2>> conservative = b.rates.dudt;
+    int ones = 0;
+    for (std::size_t i = 0; i < b.set.size(); ++i) {
+        Vec<2> sumGradW = Vec<2>::Zero();
+        b.forNeighbours(i, [&](std::size_t j, const Vec<2>&, const Vec<2>& gradW) { sumGradW += b.volume[j] * gradW; });
+        const Vec<2> expected =
+            b.flags[i] ? Vec<2>(seed[i] - 2.0 * b.set.pressure[i] * sumGradW / b.set.density[i]) : conservative[i];
+        INFO("particle " << b.set.id[i] << " flag " << int(b.flags[i]));
+        CHECK((consistent[i] - expected).norm() <= 1e-9 * (1.0 + expected.norm()));
+        if (b.flags[i]) {
+            ++ones;
+            CHECK((consistent[i] - seed[i]).norm() > 1e-6 * (1.0 + seed[i].norm()));
+        }
+    }
+    CHECK(ones > 50);
+
+    // With L = I every particle flagged: the energy-consistent form is the conservative one and the
+    // pair's power vanishes to round-off (no walls, no free-surface flux in the antisymmetric sums);
+    // the seed's inner form (the plain difference) does 2 sum_i V_i p_i u_i . S_i.
+    for (auto& L : b.L) L.setIdentity();
+    std::fill(b.flags.begin(), b.flags.end(), std::uint8_t{1});
+    double scale = 0.0, injected = 0.0;
+    for (std::size_t i = 0; i < b.set.size(); ++i) {
+        Vec<2> sumGradW = Vec<2>::Zero();
+        b.forNeighbours(i, [&](std::size_t j, const Vec<2>&, const Vec<2>& gradW) { sumGradW += b.volume[j] * gradW; });
+        injected += 2.0 * b.volume[i] * b.set.pressure[i] * b.set.velocity[i].dot(sumGradW);
+        scale += b.volume[i] * b.set.pressure[i] * b.set.velocity[i].norm() * sumGradW.norm();
+    }
+    const double powerConsistent = pressurePairPower(b, sph::HybridPressureGradient<2>(true));
+    const double powerConservative = pressurePairPower(b, sph::ConservativePressureGradient<2>{});
+    const double powerSeed = pressurePairPower(b, sph::HybridPressureGradient<2>(false));
+    INFO("power: consistent " << powerConsistent << ", conservative " << powerConservative << ", seed " << powerSeed
+                              << ", 2 sum V p u.S " << injected << ", scale " << scale);
+    CHECK(std::abs(powerConsistent) <= 1e-9 * scale);
+    CHECK(std::abs(powerConservative) <= 1e-9 * scale);
+    CHECK(std::abs(injected) > 1e-3 * scale);
+    CHECK(powerSeed == Approx(injected).epsilon(1e-9));
 }
