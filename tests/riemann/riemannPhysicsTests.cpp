@@ -236,8 +236,9 @@ TEST_CASE("rhodSPH still-water tank stays still over 3000 steps with the switch 
 // KNOWN FAILING, hidden ([.]): rhodSPH with the low-dissipation switch on (either reading) develops
 // spurious flow in the still tank: max|u| reaches 0.157 sqrt(gH) (expansion, the default) and 0.170
 // sqrt(gH) (compression) by 3000 steps and does not decay; with the switch off it stays below
-// 0.0093 sqrt(gH) (the test above). deltaStarSPH, which shares the PST, ALE terms and hybrid gradient,
-// fails its still tank the same way (tests/deltaStar); riemannSPH (no PST) with the switch on passes.
+// 0.0093 sqrt(gH) (the test above). deltaStarSPH failed its still tank the same way with the seed's
+// hybrid gradient, which rhodSPH still uses; its default energy-consistent form passes (tests/deltaStar,
+// docs/theory.md "delta*-SPH in a still tank"); riemannSPH (no PST) with the switch on passes.
 // Run by name to check a fix.
 TEST_CASE("rhodSPH still-water tank stays still over 3000 steps (H/dx = 10, defaults: switch on)",
           "[.][riemann][physics][hydrostatic][rhod][knownFailing]")
