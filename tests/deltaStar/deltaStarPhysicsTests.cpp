@@ -237,7 +237,7 @@ TEST_CASE("deltaStarSPH still-water tank with the seed's hybrid gradient develop
 }
 
 // The deltaStarSPH settings: pressure-gradient choice and the shifting reference velocity.
-TEST_CASE("deltaStarSPH settings: pressureGradient choices, shifting Uref; bad values are one clear message",
+TEST_CASE("deltaStarSPH settings: pressureGradient choices and shifting Uref, bad values are one clear message",
           "[deltaStar][settings]")
 {
     const auto fluid = sph::readFluidProperties<2>(

@@ -375,7 +375,7 @@ template <class Gradient> double pressurePairPower(Block& b, Gradient gradient)
 
 } // namespace
 
-TEST_CASE("energy-consistent hybrid gradient: inner particles add 2 p_i sum grad W V_j; with L = I the pressure pair "
+TEST_CASE("energy-consistent hybrid gradient: inner particles add 2 p_i sum grad W V_j, with L = I the pressure pair "
           "does no work, the seed's inner form does 2 sum V p u.S",
           "[deltaStar][pressureGradient]")
 {
