@@ -55,8 +55,10 @@ public:
 };
 
 // The non-conservative part of the hybrid gradient, <grad p>*_i - <grad p>^C_i: for inner particles
-// (L_i sum_j (p_j - p_i) gradW V_j - sum_j (p_i + p_j) gradW V_j) / rho_i, 0 elsewhere. Not a term
-// of any model: the energy part of HybridPressureGradient that breaks the exact exchange.
+// (L_i sum_j (p_j - p_i) gradW V_j - sum_j (p_i + p_j) gradW V_j) / rho_i, 0 elsewhere (with
+// `restoring`, HybridPressureGradient's energy-consistent form: (L_i - I) sum_j (p_j - p_i) gradW V_j
+// / rho_i). Not a term of any model: the energy part of HybridPressureGradient that breaks the
+// exact exchange.
 template <int D> class HybridPressureCorrection {
 public:
     static constexpr Needs needs = Needs::renormalisation | Needs::hybridFlags;
@@ -67,6 +69,8 @@ public:
         Vec<D> difference = Vec<D>::Zero();
     };
 
+    explicit HybridPressureCorrection(bool restoring = false) : restoring_(restoring) {}
+
     void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
     {
         const Vec<D> w = f.volume[g.j] * g.gradW;
@@ -75,13 +79,27 @@ public:
     }
     void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
     {
-        if (f.renormalisedPressure[i]) out.dudt[i] -= (f.renormalisation[i] * s.difference - s.sum) / f.density[i];
+        if (!f.renormalisedPressure[i]) return;
+        const Vec<D> renormalised = f.renormalisation[i] * s.difference;
+        out.dudt[i] -= (restoring_ ? Vec<D>(renormalised - s.difference) : Vec<D>(renormalised - s.sum)) / f.density[i];
     }
+
+private:
+    bool restoring_;
 };
 
 // Hybrid <grad p>*_i (seed Eq. 3): renormalised for inner particles with Gamma_i >= 0.95,
 // conservative otherwise. Both sums are gathered (one vector add more per pair); the choice is
 // one per particle, in finish.
+//
+// With `restoring` (setting `deltaStarSPH { pressureGradient hybridEnergyConsistent; }`, the
+// default; docs/theory.md "delta*-SPH in a still tank") an inner particle takes
+//     L_i sum_j (p_j - p_i) grad W V_j  +  2 p_i sum_j grad W V_j,
+// i.e. the conservative form with only its difference part renormalised. The centred continuity
+// is the negative adjoint of the conservative form (the pressure pair does no work), not of the
+// difference form: with the seed's inner form alone the pair injects 2 sum_i V_i p_i u_i . S_i,
+// S_i = sum_j grad W V_j (non-zero where the particles are disordered, multiplied by the full
+// hydrostatic p_i). The added term removes that source and leaves (L_i - I) <grad p> only.
 template <int D> class HybridPressureGradient {
 public:
     static constexpr Needs needs = Needs::renormalisation | Needs::hybridFlags;
@@ -90,6 +108,8 @@ public:
         Vec<D> difference = Vec<D>::Zero();   // sum_j (p_j - p_i) grad W V_j
     };
 
+    explicit HybridPressureGradient(bool restoring = false) : restoring_(restoring) {}
+
     void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
     {
         const Vec<D> w = f.volume[g.j] * g.gradW;
@@ -98,15 +118,22 @@ public:
     }
     void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
     {
-        const Vec<D> gradient = f.renormalisedPressure[i] ? Vec<D>(f.renormalisation[i] * s.difference) : s.sum;
+        Vec<D> gradient = s.sum;
+        if (f.renormalisedPressure[i]) {
+            gradient = f.renormalisation[i] * s.difference;
+            if (restoring_) gradient += s.sum - s.difference;   // 2 p_i sum_j grad W V_j
+        }
         out.dudt[i] -= gradient / f.density[i];
     }
     // Energy parts (models/energyRole.hpp): the conservative gradient, whose power the centred
     // continuity cancels, and the correction of the inner particles.
     [[nodiscard]] std::tuple<ConservativePressureGradient<D>, HybridPressureCorrection<D>> energyParts() const
     {
-        return {};
+        return {ConservativePressureGradient<D>{}, HybridPressureCorrection<D>(restoring_)};
     }
+
+private:
+    bool restoring_;
 };
 
 } // namespace sph

@@ -181,9 +181,11 @@ TEST_CASE("sphFoam: a blow-up stops with one error line and writes the last good
 {
     // c0 = 0.5 m/s in place of 31.3: the water would have to be 40 times denser than rho0 to carry its
     // own weight (rho g H / (rho0 c0^2) = 39), so it falls through the floor within a few steps: a
-    // particle leaves the domain, whatever the details of the scheme.
+    // particle leaves the domain, whatever the details of the scheme (with the wall guard off: the
+    // guard would put it back on the floor).
     const fs::path c = setUpCase("blowUp");
-    const auto r = runSplit("sphFoam", "-case " + c.string() + " -set endTime=1 -set writeInterval=0.05 -set c0=0.5",
+    const auto r = runSplit("sphFoam",
+                            "-case " + c.string() + " -set endTime=1 -set writeInterval=0.05 -set c0=0.5 -set wallGuard=off",
                             c.parent_path());
     INFO("stdout:\n" << r.out << "stderr:\n" << r.err);
     CHECK(r.exitCode != 0);

@@ -191,8 +191,9 @@ TEST_CASE("energy powers: deltaStarSPH ALE terms, adaptive diffusion and hybrid 
                      CHECK(P["aleMomentum"] == Approx(handPower(s, sph::AleMomentum<2>(rho0))).epsilon(1e-12));
                      CHECK(P["adaptiveDiffusion"] ==
                            Approx(handPower(s, sph::AdaptiveDensityDiffusion<2>{})).epsilon(1e-12));
-                     // hybrid = conservative + correction, the correction by hand
-                     const double hybrid = handPower(s, sph::HybridPressureGradient<2>{});
+                     // hybrid = conservative + correction, the correction by hand (the model's
+                     // default inner form, pressureGradient hybridEnergyConsistent)
+                     const double hybrid = handPower(s, sph::HybridPressureGradient<2>(true));
                      const double conservative = handPower(s, sph::ConservativePressureGradient<2>{});
                      CHECK(P["hybridPressureCorrection"] == Approx(hybrid - conservative).epsilon(1e-9));
                      CHECK(P["hybridPressureCorrection"] != 0.0);

@@ -1,6 +1,7 @@
 // Shared solver set-up for physics tests: a FluidSolver built from dictionary texts as sphFoam's run does.
 #pragma once
 #include "models/modelRegistry.hpp"
+#include "models/schemeSettings.hpp"
 #include "setup/initialState.hpp"
 #include "solver/fluidSolver.hpp"
 
@@ -37,6 +38,9 @@ sph::FluidSolver<D> solverFromText(const std::string& setupText, const std::stri
         s.boxHi[a] = setup.domainMax[a] + margin;
     }
     s.periodic = setup.periodic;
+    s.wallGuard = sph::readSchemeSettings(schemes).wallGuard && setup.walls;
+    s.guardLo = setup.domainMin;
+    s.guardHi = setup.domainMax;
     s.tank = std::move(tank);
     if (fluid.g.norm() > 0.0) s.up = -fluid.g.normalized();
     auto model = sph::makeModel<D>(schemes, fluid, sph::ModelContext{s.h, s.dx});
