@@ -9,7 +9,9 @@
 # and a table of the dissipated fractions in $WORK/compare-N<N>/summary.txt.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-export PATH="$root/build/bin:$PATH"
+# SPH_BIN: the applications to use (default the build tree; a frozen copy keeps a long study
+# independent of rebuilds).
+export PATH="${SPH_BIN:-$root/build/bin}:$PATH"
 N=${N:-12.5}
 MODELS=${MODELS:-"standardSPH deltaSPH riemannSPH rhodSPH deltaStarSPH"}
 WORK=${WORK:-$root/bench/sloshing/runs}
