@@ -12,17 +12,10 @@
 
 namespace fs = std::filesystem;
 using sphTest::copyTutorial;
+using sphTest::readText;
 using sphTest::runTool;
 
 namespace {
-
-std::string readText(const fs::path& file)
-{
-    std::ifstream in(file);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 // A heave case run for `endTime` with deltaSPH at dx = 0.005 (20 x 10 particles).
 fs::path heaveRun(const std::string& tag, const std::string& model = "deltaSPH")

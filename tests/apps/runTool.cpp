@@ -1,6 +1,9 @@
 // Helpers to run applications on copies of the tutorial cases.
 #include "runTool.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include <array>
 #include <cstdio>
 #include <sys/wait.h>
@@ -31,6 +34,14 @@ fs::path copyTutorial(const std::string& name, const std::string& tag)
     const fs::path source = fs::path(SPH_SOURCE_DIR) / "tutorials" / name;
     for (const char* part : {"system", "constant"}) fs::copy(source / part, target / part, fs::copy_options::recursive);
     return target;
+}
+
+std::string readText(const std::filesystem::path& file)
+{
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
 }
 
 } // namespace sphTest

@@ -16,4 +16,7 @@ ToolResult runTool(const std::string& tool, const std::string& arguments);
 // A fresh copy of tutorials/<name> in a temporary folder (without any generated output).
 std::filesystem::path copyTutorial(const std::string& name, const std::string& tag);
 
+// The whole text of a file ("" if it cannot be read).
+std::string readText(const std::filesystem::path& file);
+
 } // namespace sphTest

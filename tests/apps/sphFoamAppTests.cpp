@@ -16,17 +16,10 @@
 
 namespace fs = std::filesystem;
 using sphTest::copyTutorial;
+using sphTest::readText;
 using sphTest::runTool;
 
 namespace {
-
-std::string readText(const fs::path& file)
-{
-    std::ifstream in(file);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 void replaceInFile(const fs::path& file, const std::string& from, const std::string& to)
 {
