@@ -94,8 +94,12 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     setup.cfl = control.cfl;
     domainBox<D>(setupSettings, schemes.hdx, setup);
     setup.wallGuard = schemes.wallGuard && setupSettings.walls;
-    setup.guardLo = setupSettings.domainMin;
-    setup.guardHi = setupSettings.domainMax;
+    // The guard planes: the centres of the first wall-particle layer, dx/2 beyond each face. Fluid
+    // packed against a wall under a large load crosses the face itself by a fraction of dx
+    // without harm; beyond the first layer it is inside the wall.
+    const Vec<D> halfSpacing = Vec<D>::Constant(0.5 * setup.dx);
+    setup.guardLo = setupSettings.domainMin - halfSpacing;
+    setup.guardHi = setupSettings.domainMax + halfSpacing;
     setup.up = fluid.g.norm() > 0.0 ? Vec<D>(-fluid.g.normalized()) : Vec<D>::Unit(D - 1);
     {
         const TankKinematics restart{info.tankDisplacement, info.tankVelocity, 0.0};
@@ -198,7 +202,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
         std::printf("End: 0 steps: the case is already at endTime %g s\n", control.endTime);
     }
     if (solver.guardCorrections() > 0)
-        std::printf("Wall guard: %lld corrections (fluid particles put back from beyond a wall face), kinetic "
+        std::printf("Wall guard: %lld corrections (fluid particles put back from beyond the first wall layer), kinetic "
                     "energy removed %.4g J\n",
                     static_cast<long long>(solver.guardCorrections()), solver.guardEnergy());
     return 0;

@@ -24,9 +24,9 @@ template <int D> struct SolverSetup {
     double cfl = 1.0;
     Vec<D> boxLo = Vec<D>::Zero(), boxHi = Vec<D>::Zero();   // fluid leaving it stops the run
     std::array<bool, D> periodic{};
-    // Wall guard (docs/theory.md): fluid beyond a wall face of the tank interior [guardLo, guardHi]
-    // at the end of a step is mirrored back and its velocity into the wall removed. Off on
-    // periodic axes and without walls.
+    // Wall guard (docs/theory.md): fluid beyond the box [guardLo, guardHi] (sphFoam: the centres of
+    // the first wall layer, dx/2 beyond the tank's faces) at the end of a step is mirrored back and
+    // its velocity into the wall removed. Off on periodic axes and without walls.
     bool wallGuard = false;
     Vec<D> guardLo = Vec<D>::Zero(), guardHi = Vec<D>::Zero();
     // The tank's motion along `up` (nullptr: at rest); a_tank = acceleration * up.

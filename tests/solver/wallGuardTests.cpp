@@ -10,7 +10,8 @@ namespace {
 auto thrownAtFloor(const std::string& schemes)
 {
     // One particle of a small still block, 0.5 dx above the floor, at 200 m/s downwards (c0 10):
-    // with dt = 0.1 h / (c0 + |u|) it travels 0.2 dx per step, through the face in 3 steps.
+    // with dt = 0.1 h / (c0 + |u|) it travels 0.2 dx per step, past the first wall layer (dx/2
+    // below the floor) in 6 steps.
     return sphTest::solverFromText<2>(
         "dimension 2; dx 0.1; domain { min (0 0); max (1 1); } walls { layers auto; }"
         "regions { water { shape box; min (0 0); max (1 0.5); pressure hydrostatic; } }",
@@ -27,7 +28,7 @@ TEST_CASE("wall guard: a particle driven through the floor is put back with its 
 {
     auto solver = thrownAtFloor("model deltaSPH;");
     // Step until the guard acts (the step that carries the particle through the face).
-    for (int k = 0; k < 10 && solver.guardCorrections() == 0; ++k) solver.advance(1.0);
+    for (int k = 0; k < 20 && solver.guardCorrections() == 0; ++k) solver.advance(1.0);
     const auto& p = solver.particles();
     bool found = false;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -35,7 +36,7 @@ TEST_CASE("wall guard: a particle driven through the floor is put back with its 
         found = true;
         INFO("position (" << p.position[i][0] << ", " << p.position[i][1] << "), velocity (" << p.velocity[i][0] << ", "
                           << p.velocity[i][1] << ")");
-        CHECK(p.position[i][1] >= 0.0);
+        CHECK(p.position[i][1] >= -0.05);   // not beyond the first wall layer (dx/2 below the floor)
         CHECK(p.position[i][1] < 0.5);
         CHECK(p.velocity[i][1] == 0.0);   // the part into the floor removed, at the correcting step
         CHECK(p.velocity[i][0] != 0.0);   // the tangential part kept
