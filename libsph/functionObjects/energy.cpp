@@ -129,7 +129,7 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
         columns.push_back("QN_" + p.name);
         partNames += " " + p.name;
     }
-    for (const char* extra : {"wall", "shift"}) {
+    for (const char* extra : {"wall", "shift", "guard"}) {
         columns.push_back(std::string("PN_") + extra);
         columns.push_back(std::string("QN_") + extra);
     }
@@ -144,7 +144,8 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
                       "PN = explicit numerical power = sum of the PN_ columns: the model's numerical parts (" +
                           (partNames.empty() ? std::string(" none") : partNames) +
                           " ), PN_wall = work of the wall particles' pressure in the centred terms, "
-                          "PN_shift = -sum m g.du (particles moving with u + du)",
+                          "PN_shift = -sum m g.du (particles moving with u + du), "
+                          "PN_guard = kinetic energy removed by the wall guard (per step, over dt)",
                       "QNresidual = Etotal - Etotal(start) - WNF - QV (the same Q_N as the residual of the balance)"});
 }
 
@@ -166,7 +167,12 @@ template <int D> void Energy<D>::execute(const SolverView<D>& view)
     if (!started_) {
         started_ = true;
         startEnergy_ = total;
+        startGuard_ = lastGuard_ = view.guardEnergy;
     }
+    // The wall guard acts after the last stage: its energy enters per step, not per stage.
+    const double guardPower = view.dt > 0.0 ? -(view.guardEnergy - lastGuard_) / view.dt : 0.0;
+    lastGuard_ = view.guardEnergy;
+    const double guardQ = -(view.guardEnergy - startGuard_);
     if (stepPending_) {
         total_.add(step_);
         lastMean_ = EnergyIntegrals{};
@@ -174,17 +180,17 @@ template <int D> void Energy<D>::execute(const SolverView<D>& view)
         stepPending_ = false;
     }
     if (!schedule_.due(view.time)) return;
-    const double qn = numericalSum(total_, parts_);
+    const double qn = numericalSum(total_, parts_) + guardQ;
     row_ = {e.kinetic, e.potential, e.elastic, total,
             lastMean_.nonInertial, total_.nonInertial, lastMean_.viscous, total_.viscous,
-            lastMean_.enstrophy, total_.enstrophy, numericalSum(lastMean_, parts_), qn,
+            lastMean_.enstrophy, total_.enstrophy, numericalSum(lastMean_, parts_) + guardPower, qn,
             total - startEnergy_ - total_.nonInertial - total_.viscous};
     for (std::size_t k = 0; k < parts_.size(); ++k) {
         if (parts_[k].role != EnergyRole::numerical) continue;
         row_.push_back(partValue(lastMean_, k));
         row_.push_back(partValue(total_, k));
     }
-    row_.insert(row_.end(), {lastMean_.wall, total_.wall, lastMean_.shift, total_.shift});
+    row_.insert(row_.end(), {lastMean_.wall, total_.wall, lastMean_.shift, total_.shift, guardPower, guardQ});
     file_->write(view.time, row_);
 }
 

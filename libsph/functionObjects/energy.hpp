@@ -78,6 +78,7 @@ private:
     bool stepPending_ = false;
     bool started_ = false;
     double startEnergy_ = 0.0;
+    double startGuard_ = 0.0, lastGuard_ = 0.0;   // SolverView::guardEnergy at the start, last step
     std::vector<double> row_;
 };
 

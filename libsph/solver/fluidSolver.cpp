@@ -289,6 +289,7 @@ template <int D> SolverView<D> FluidSolver<D>::view() const
     v.kernel = &kernel_;
     v.fluid = &setup_.fluid;
     v.frameAcceleration = frameAcceleration(time_);
+    v.guardEnergy = guardEnergy_;
     v.h = setup_.h;
     v.dx = setup_.dx;
     v.model = model_.get();

@@ -24,6 +24,7 @@ template <int D> struct SolverView {
     double h = 0.0;
     double dx = 0.0;
     const ModelBase<D>* model = nullptr;     // the model's terms (the energy budget lists its parts)
+    double guardEnergy = 0.0;   // kinetic energy the wall guard removed since the run started [J]
 };
 
 } // namespace sph
