@@ -41,6 +41,7 @@ public:
     struct Constants {
         double eddyViscosityScale2 = 0.0;   // (Cs l)^2 of nu_T = (Cs l)^2 ||D|| (Needs::eddyViscosity)
         double diffusivityScale2 = 0.0;     // (Cdelta l)^2 of delta_i (Needs::adaptiveDiffusivity)
+        double diffusivityMax = 0.0;        // delta_i <= this [m^2/s] when > 0
         ShiftingSettings shifting;          // Needs::shifting
     };
     [[nodiscard]] const Constants& constants() const { return constants_; }

@@ -43,13 +43,18 @@ std::unique_ptr<ModelBase<D>> makeModel(const Dictionary& schemes, const FluidPr
         // deltaStarSPH { pressureGradient hybridEnergyConsistent; } (docs/theory.md, "delta*-SPH in
         // a still tank"): hybrid = seed Eq. 3 as written, hybridEnergyConsistent = its inner form
         // plus 2 p_i sum grad W V_j (the default), conservative = Eq. 2 C everywhere.
+        // deltaMax (in h c0, 0: no cap) bounds the adaptive diffusivity delta_i (docs/theory.md,
+        // "Bounded adaptive diffusivity"); default 0.1, the delta-SPH value.
         std::string gradient = "hybridEnergyConsistent";
+        double deltaMax = 0.1;
         if (schemes.found("deltaStarSPH")) {
             const Dictionary& d = schemes.subDict("deltaStarSPH");
-            d.checkKnownKeys({"pressureGradient"});
+            d.checkKnownKeys({"pressureGradient", "deltaMax"});
             if (d.found("pressureGradient"))
                 gradient = d.getChoice("pressureGradient", {"hybrid", "hybridEnergyConsistent", "conservative"},
                                        "pressure gradient");
+            deltaMax = d.getOrDefault<double>("deltaMax", deltaMax);
+            if (deltaMax < 0.0) d.fail(d.entry("deltaMax").line, "'deltaMax' must be non-negative (0: no cap)");
         }
         const ShiftingSettings shifting = readShiftingSettings(schemes);
         std::unique_ptr<ModelBase<D>> model;
@@ -63,6 +68,7 @@ std::unique_ptr<ModelBase<D>> makeModel(const Dictionary& schemes, const FluidPr
                                      AdaptiveDensityDiffusion<D>{}, AleMomentum<D>(fluid.rho0));
         const double l = les.lengthOverDx * c.dx;
         model->constants().diffusivityScale2 = (les.Cdelta * l) * (les.Cdelta * l);
+        model->constants().diffusivityMax = deltaMax * c.h * fluid.c0;
         model->constants().shifting = shifting;
         return model;
     }

@@ -13,14 +13,16 @@ namespace {
 
 // out_i = scale2 ||D_i|| for fluid particles, 0 for walls (the closures of numerics.md 3b);
 // returns the largest value, for the time-step limit.
+// (upper > 0: capped at upper.)
 template <int D>
 double scaledStrainRate(const ParticleSet<D>& set, const std::vector<Mat<D>>& velocityGradient, double scale2,
-                        std::vector<double>& out)
+                        std::vector<double>& out, double upper = 0.0)
 {
     out.resize(set.size());
     double largest = 0.0;
     for (std::size_t i = 0; i < set.size(); ++i) {
         out[i] = set.kind[i] == Kind::fluid ? scale2 * strainRateNorm<D>(velocityGradient[i]) : 0.0;
+        if (upper > 0.0) out[i] = std::min(out[i], upper);
         largest = std::max(largest, out[i]);
     }
     return largest;
@@ -55,8 +57,9 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         f.eddyViscosity = nuT.data();
     }
     if (wantDiffusivity) {
-        // delta-LES-SPH (numerics.md 3b): delta_i = (C_delta l)^2 ||D_i||; walls 0.
-        maxDiffusivity_ = scaledStrainRate<D>(set, velocityGradient_, constants.diffusivityScale2, diffusivity_);
+        // delta-LES-SPH (numerics.md 3b): delta_i = min((C_delta l)^2 ||D_i||, deltaMax h c0); walls 0.
+        maxDiffusivity_ = scaledStrainRate<D>(set, velocityGradient_, constants.diffusivityScale2, diffusivity_,
+                                              constants.diffusivityMax);
         f.diffusivity = diffusivity_.data();
     }
     if (wantSurface) {
