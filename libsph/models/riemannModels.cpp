@@ -24,9 +24,19 @@ std::unique_ptr<ModelBase<D>> compose(const std::string& name, const Dictionary&
     if (name == "riemannSPH")
         return withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, thetaRho, ConservativePressureGradient<D>{},
                                 thetaU);
-    // rhodSPH: as deltaStarSPH with the Riemann terms in place of the adaptive delta diffusion.
+    // rhodSPH: as deltaStarSPH with the Riemann terms in place of the adaptive delta diffusion;
+    // `rhodSPH { pressureGradient hybridEnergyConsistent | hybrid; }` as deltaStarSPH's (default
+    // hybridEnergyConsistent: with the seed's form as written the still tank does not stay still).
+    bool energyConsistent = true;
+    if (schemes.found("rhodSPH")) {
+        const Dictionary& d = schemes.subDict("rhodSPH");
+        d.checkKnownKeys({"pressureGradient"});
+        if (d.found("pressureGradient"))
+            energyConsistent = d.getChoice("pressureGradient", {"hybrid", "hybridEnergyConsistent"}, "pressure gradient") ==
+                               "hybridEnergyConsistent";
+    }
     auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{}, thetaRho,
-                                  HybridPressureGradient<D>{}, thetaU, AleMomentum<D>(fluid.rho0));
+                                  HybridPressureGradient<D>(energyConsistent), thetaU, AleMomentum<D>(fluid.rho0));
     model->constants().shifting = readShiftingSettings(schemes);
     return model;
 }

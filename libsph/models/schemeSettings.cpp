@@ -11,7 +11,7 @@ const std::vector<std::string>& modelNames()
 
 const std::vector<std::string>& schemeSettingsKeys()
 {
-    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "deltaStarSPH", "les", "shifting", "riemann", "wallGuard"};
+    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "deltaStarSPH", "rhodSPH", "les", "shifting", "riemann", "wallGuard"};
     return keys;
 }
 

@@ -233,18 +233,23 @@ TEST_CASE("rhodSPH still-water tank stays still over 3000 steps with the switch 
     checkStill(stillTank("model rhodSPH; hdx 2; riemann { lowDissipation off; }", 3000));
 }
 
-// KNOWN FAILING, hidden ([.]): rhodSPH with the low-dissipation switch on (either reading) develops
-// spurious flow in the still tank: max|u| reaches 0.157 sqrt(gH) (expansion, the default) and 0.170
-// sqrt(gH) (compression) by 3000 steps and does not decay; with the switch off it stays below
-// 0.0093 sqrt(gH) (the test above). deltaStarSPH failed its still tank the same way with the seed's
-// hybrid gradient, which rhodSPH still uses; its default energy-consistent form passes (tests/deltaStar,
-// docs/theory.md "delta*-SPH in a still tank"); riemannSPH (no PST) with the switch on passes.
-// Run by name to check a fix.
+// rhodSPH with the low-dissipation switch on (either reading): with the seed's hybrid gradient as
+// written it developed spurious flow in the still tank (max|u| 0.157 sqrt(gH), expansion, and 0.170,
+// compression, by 3000 steps, not decaying: the record below); with the default energy-consistent
+// form (as deltaStarSPH, docs/theory.md "delta*-SPH in a still tank") it stays still (measured:
+// peak 0.057 / 0.054, settled 0.012 sqrt(gH)).
 TEST_CASE("rhodSPH still-water tank stays still over 3000 steps (H/dx = 10, defaults: switch on)",
-          "[.][riemann][physics][hydrostatic][rhod][knownFailing]")
+          "[riemann][physics][hydrostatic][rhod]")
 {
     checkStill(stillTank("model rhodSPH; hdx 2;", 3000));
     checkStill(stillTank("model rhodSPH; hdx 2; riemann { lowDissipation compression; }", 3000));
+}
+
+// KNOWN FAILING, hidden ([.]): the same with the seed's hybrid form as written.
+TEST_CASE("rhodSPH still-water tank with the seed's hybrid gradient as written (switch on)",
+          "[.][riemann][physics][hydrostatic][rhod][knownFailing]")
+{
+    checkStill(stillTank("model rhodSPH; hdx 2; rhodSPH { pressureGradient hybrid; }", 3000));
 }
 
 TEST_CASE("model riemannSPH / rhodSPH from system/sphSchemes run a few steps in 2D and 3D", "[riemann][physics][select]")
