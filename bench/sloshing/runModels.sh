@@ -19,15 +19,18 @@ export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 mkdir -p "$WORK"
 
 run() {   # run TUTORIAL MODEL -> prints the case directory on success
+    # The case folder is named <tutorial>-<model> (the name the comparison plot shows), two
+    # levels below a copy of etc/ as the tutorials' Allrun expects.
     local tutorial=$1 model=$2 dir="$WORK/$1-$2-N$N"
-    rm -rf "$dir" && mkdir -p "$dir/tutorials" && cp -r "$root/tutorials/$tutorial" "$dir/tutorials/" &&
+    local case="$dir/tutorials/$tutorial-$model"
+    rm -rf "$dir" && mkdir -p "$dir/tutorials" && cp -r "$root/tutorials/$tutorial" "$case" &&
         cp -r "$root/etc" "$dir/"
     local start=$SECONDS
-    if (cd "$dir/tutorials/$tutorial" && N=$N MODEL=$model ./Allrun > Allrun.log 2>&1); then
+    if (cd "$case" && N=$N MODEL=$model ./Allrun > Allrun.log 2>&1); then
         echo "$tutorial $model N=$N: finished in $((SECONDS - start)) s" >&2
-        echo "$dir/tutorials/$tutorial"
+        echo "$case"
     else
-        echo "$tutorial $model N=$N: FAILED after $((SECONDS - start)) s: $(tail -n 1 "$dir/tutorials/$tutorial"/log.sphFoam 2>/dev/null)" >&2
+        echo "$tutorial $model N=$N: FAILED after $((SECONDS - start)) s: $(tail -n 1 "$case"/log.sphFoam 2>/dev/null)" >&2
     fi
 }
 

@@ -19,7 +19,7 @@ for run in sorted(work.glob("*-N*")):
     if not m:
         continue
     tutorial, model, n = m.groups()
-    case = run / "tutorials" / tutorial
+    case = run / "tutorials" / f"{tutorial}-{model}"
     log = (case / "log.sphFoam").read_text() if (case / "log.sphFoam").exists() else ""
     parts = re.search(r"(\d+) fluid \+ (\d+) wall", log)
     particles = f"{parts[1]} + {parts[2]}" if parts else "?"
