@@ -73,17 +73,7 @@ PostProcessCase openPostProcessCase(const CommandLine& cl)
 
 template <int D> StageFields<D> SortedParticles<D>::fields() const
 {
-    StageFields<D> f;
-    f.size = set.size();
-    f.position = set.position.data();
-    f.velocity = set.velocity.data();
-    f.viscousVelocity = set.velocity.data();
-    f.density = set.density.data();
-    f.pressure = set.pressure.data();
-    f.volume = volume.data();
-    f.fluidMask = fluidMask.data();
-    f.kind = set.kind.data();
-    return f;
+    return particleStageFields<D>(set, volume, fluidMask);
 }
 
 template <int D>

@@ -74,27 +74,25 @@ template <int D> double viscousPower(const SolverView<D>& view)
     return total;
 }
 
-void EnergyIntegrals::add(const StagePowers& p, double weight)
+namespace {
+
+// q += factor * p for the members StagePowers and EnergyIntegrals share.
+template <class Source> void accumulate(EnergyIntegrals& q, const Source& p, double factor)
 {
-    nonInertial += weight * p.nonInertial;
-    viscous += weight * p.viscous;
-    enstrophy += weight * p.enstrophy;
-    wall += weight * p.wall;
-    shift += weight * p.shift;
-    if (parts.size() < p.parts.size()) parts.resize(p.parts.size(), 0.0);
-    for (std::size_t k = 0; k < p.parts.size(); ++k) parts[k] += weight * p.parts[k];
+    q.nonInertial += factor * p.nonInertial;
+    q.viscous += factor * p.viscous;
+    q.enstrophy += factor * p.enstrophy;
+    q.wall += factor * p.wall;
+    q.shift += factor * p.shift;
+    if (q.parts.size() < p.parts.size()) q.parts.resize(p.parts.size(), 0.0);
+    for (std::size_t k = 0; k < p.parts.size(); ++k) q.parts[k] += factor * p.parts[k];
 }
 
-void EnergyIntegrals::add(const EnergyIntegrals& o, double factor)
-{
-    nonInertial += factor * o.nonInertial;
-    viscous += factor * o.viscous;
-    enstrophy += factor * o.enstrophy;
-    wall += factor * o.wall;
-    shift += factor * o.shift;
-    if (parts.size() < o.parts.size()) parts.resize(o.parts.size(), 0.0);
-    for (std::size_t k = 0; k < o.parts.size(); ++k) parts[k] += factor * o.parts[k];
-}
+} // namespace
+
+void EnergyIntegrals::add(const StagePowers& p, double weight) { accumulate(*this, p, weight); }
+
+void EnergyIntegrals::add(const EnergyIntegrals& o, double factor) { accumulate(*this, o, factor); }
 
 namespace {
 

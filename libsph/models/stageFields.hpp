@@ -29,6 +29,27 @@ template <int D> struct StageFields {
     const double* diffusivity = nullptr;      // delta_i [m^2/s] of the adaptive diffusion (walls 0)
 };
 
+// The stage arrays of a particle set: positions, velocity, density, pressure and kind from `set`,
+// the given volumes and fluid mask; the viscous velocity is `viscousVelocity` (default: the
+// velocity itself). The optional fields (gradients, flags, shifting, ...) are left unset.
+template <int D>
+[[nodiscard]] StageFields<D> particleStageFields(const ParticleSet<D>& set, const std::vector<double>& volume,
+                                                 const std::vector<double>& fluidMask,
+                                                 const Vec<D>* viscousVelocity = nullptr)
+{
+    StageFields<D> f;
+    f.size = set.size();
+    f.position = set.position.data();
+    f.velocity = set.velocity.data();
+    f.viscousVelocity = viscousVelocity ? viscousVelocity : set.velocity.data();
+    f.density = set.density.data();
+    f.pressure = set.pressure.data();
+    f.volume = volume.data();
+    f.fluidMask = fluidMask.data();
+    f.kind = set.kind.data();
+    return f;
+}
+
 template <int D> struct Rates {
     std::vector<Vec<D>> dudt;
     std::vector<double> drhodt;

@@ -46,8 +46,6 @@ void SpringMountedTank::accept(double dt)
     lastAcceleration_ = acceleration(z_, w_, lastForce_);
 }
 
-void SpringMountedTank::reject() {}
-
 TankKinematics SpringMountedTank::current(double) const
 {
     return {z_, w_, acceleration(z_, w_, lastForce_)};

@@ -25,7 +25,6 @@ public:
     [[nodiscard]] double wallFillAcceleration(double) const override { return lastAcceleration_; }
     TankKinematics stage(int s, double t, double dt, double fluidForce) override;
     void accept(double dt) override;
-    void reject() override;
     [[nodiscard]] TankKinematics current(double t) const override;
     [[nodiscard]] bool hasState() const override { return true; }
 

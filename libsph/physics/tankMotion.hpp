@@ -27,9 +27,9 @@ public:
     // force along up on the fluid from the walls and gravity at this stage (sum m (du/dt + a_tank) . up,
     // i.e. the model's rates without the inertial force); only a coupled motion uses it.
     virtual TankKinematics stage(int s, double t, double dt, double fluidForce) = 0;
-    // The step is accepted (the stages are combined) or rejected (back to its start).
+    // The step is accepted: the stages are combined (a rejected step changes nothing: the
+    // accepted state moves only here).
     virtual void accept(double /*dt*/) {}
-    virtual void reject() {}
     // The kinematics at time t of the current (accepted) state.
     [[nodiscard]] virtual TankKinematics current(double t) const = 0;
     // A motion with a state of its own (sdof) stores it in the time folders for restarts.

@@ -103,16 +103,7 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
     for (std::size_t i = 0; i < n; ++i) volume_[i] = set_.mass[i] / set_.density[i];
 
     StageFields<D>& f = stageFields_;
-    f = StageFields<D>{};
-    f.size = n;
-    f.position = set_.position.data();
-    f.velocity = set_.velocity.data();
-    f.viscousVelocity = viscousVelocity_.data();
-    f.density = set_.density.data();
-    f.pressure = set_.pressure.data();
-    f.volume = volume_.data();
-    f.fluidMask = fluidMask_.data();
-    f.kind = set_.kind.data();
+    f = particleStageFields<D>(set_, volume_, fluidMask_, viscousVelocity_.data());
     preparation_.prepare(*model_, set_, cells_, kernel_, setup_.dx, f);
     model_->rates(f, set_.position, cells_, kernel_, rates_);
     // The force on the fluid from the walls and gravity (a coupled tank reacts to it), then the
@@ -195,7 +186,6 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
         checkState(time_);
         if (setup_.tank) setup_.tank->accept(dt);
     } catch (const Error& e) {
-        if (setup_.tank) setup_.tank->reject();
         for (std::size_t i = 0; i < n; ++i) {
             set_.position[i] = r0_[i];
             set_.velocity[i] = u0_[i];

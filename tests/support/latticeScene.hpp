@@ -60,17 +60,7 @@ template <int D>
                                               const std::vector<double>& volume,
                                               const std::vector<double>& mask)
 {
-    sph::StageFields<D> f;
-    f.size = set.size();
-    f.position = set.position.data();
-    f.velocity = set.velocity.data();
-    f.viscousVelocity = set.velocity.data();
-    f.density = set.density.data();
-    f.pressure = set.pressure.data();
-    f.volume = volume.data();
-    f.fluidMask = mask.data();
-    f.kind = set.kind.data();
-    return f;
+    return sph::particleStageFields<D>(set, volume, mask);
 }
 
 } // namespace sphTest
