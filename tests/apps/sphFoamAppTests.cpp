@@ -121,6 +121,8 @@ TEST_CASE("sphFoam writes the time folders, the .pvd and the End line", "[sphFoa
         CHECK(pvd.find("file=\"" + std::string(t) + "/particles.vtp\"") != std::string::npos);
     }
     CHECK(std::regex_search(r.output, std::regex(R"((^|\n)End: \d+ steps in )")));
+    // "End:" is the last line, as in OpenFOAM: the validation scripts take a run as done by it
+    CHECK(std::regex_search(r.output, std::regex(R"(\nEnd: [^\n]*\n?$)")));
     CHECK(r.output.find("Wrote time 0.2 (step") != std::string::npos);
     fs::remove_all(c.parent_path());
 }
