@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 
 namespace sph::io {
 
@@ -47,6 +48,13 @@ std::string xmlEscaped(const std::string& text)
     return out;
 }
 
+// The file's text, "" when it cannot be read.
+std::string currentText(const std::filesystem::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 } // namespace
 
 void writePvd(const std::filesystem::path& pvdFile, const std::vector<PvdEntry>& entries)
@@ -66,6 +74,7 @@ void writePvd(const std::filesystem::path& pvdFile, const std::vector<PvdEntry>&
                 xmlEscaped(e.file) + "\"/>\n";
     text += "  </Collection>\n</VTKFile>\n";
 
+    if (currentText(pvdFile) == text) return;   // already current: a read-only case stays untouched
     writeAtomically(pvdFile, [&](const std::filesystem::path& tmp) {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         out << text;

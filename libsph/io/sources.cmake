@@ -1,6 +1,7 @@
 # The io part of libsph (sphIo object library): HDF5 particle files, VTK .vtp/.pvd output.
 list(APPEND SPH_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/atomicFile.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stagedFolder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hdf5Access.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particleChecks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particleFileWrite.cpp

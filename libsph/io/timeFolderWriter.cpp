@@ -5,6 +5,7 @@
 #include "case/timeName.hpp"
 #include "core/error.hpp"
 #include "io/particleFile.hpp"
+#include "io/stagedFolder.hpp"
 #include "io/vtkOutput.hpp"
 
 namespace sph::io {
@@ -15,15 +16,18 @@ template <int D>
 void writeTimeFolder(const CaseDirectory& caseDir, const ParticleSet<D>& particles, const StateInfo& info, bool vtk)
 {
     const fs::path folder = caseDir.timeFolder(info.time);
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec) throw Error("cannot create time folder '" + folder.string() + "': " + ec.message());
-    // VTK first: particles.h5 is the restart file, so a folder with particles.h5 is complete.
-    if (vtk) {
-        writeParticlesVtp<D>(folder / "particles.vtp", particles, info.time);
-        refreshPvd(caseDir);
+    const fs::path staging = beginStagedFolder(folder);
+    try {
+        if (vtk) writeParticlesVtp<D>(staging / "particles.vtp", particles, info.time);
+        writeParticleFile<D>(staging / "particles.h5", particles, info);
+        publishStagedFolder(staging, folder);
+    } catch (...) {
+        std::error_code ignored;
+        fs::remove_all(staging, ignored);
+        throw;
     }
-    writeParticleFile<D>(folder / "particles.h5", particles, info);
+    // After the folder: the .pvd never names a time that is not complete on disk.
+    if (vtk) refreshPvd(caseDir);
 }
 
 void refreshPvd(const CaseDirectory& caseDir)

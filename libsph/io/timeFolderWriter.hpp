@@ -1,5 +1,6 @@
 // Writing one time folder of a case: <time>/particles.h5, <time>/particles.vtp (unless
-// VTK output is off) and the refreshed <case>.pvd listing every written time.
+// VTK output is off) and the refreshed <case>.pvd listing every written time. The folder is
+// filled as .<time>.writing and renamed to <time> when complete (io/stagedFolder.hpp).
 #pragma once
 #include "case/caseDirectory.hpp"
 #include "core/particleSet.hpp"
@@ -9,7 +10,7 @@ namespace sph::io {
 template <int D>
 void writeTimeFolder(const CaseDirectory& caseDir, const ParticleSet<D>& particles, const StateInfo& info, bool vtk);
 
-// Rewrites <case>.pvd from the time folders that hold a particles.vtp.
+// Rewrites <case>.pvd from the time folders that hold a particles.vtp (unchanged: not rewritten).
 void refreshPvd(const CaseDirectory& caseDir);
 
 } // namespace sph::io

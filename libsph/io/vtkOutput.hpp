@@ -20,7 +20,8 @@ struct PvdEntry {
     std::string file;   // relative to the .pvd, e.g. "0.05/particles.vtp"
 };
 
-// Writes a ParaView collection file listing `entries` (sorted by time), atomically.
+// Writes a ParaView collection file listing `entries` (sorted by time), atomically; a file
+// that already has exactly this text is left as it is.
 void writePvd(const std::filesystem::path& pvdFile, const std::vector<PvdEntry>& entries);
 
 } // namespace sph::io

@@ -1,6 +1,6 @@
 # Tests of the io part of libsph: HDF5 particle files, .vtp and .pvd output.
 sph_test(ioTests
-  SOURCES particleFileTests.cpp particleFileErrorTests.cpp extraDatasetTests.cpp vtkOutputTests.cpp
+  SOURCES particleFileTests.cpp particleFileErrorTests.cpp extraDatasetTests.cpp vtkOutputTests.cpp stagedFolderTests.cpp
   LIBS sph
   LABELS unit)
 # The tests read files back through HDF5 and VTK directly, not only through libsph.
