@@ -1,6 +1,7 @@
 // sphFoam's run control (case-format.md; issue "sphFoam": run control, failure handling).
 #include "application/solverRun.hpp"
 
+#include "application/stopSignals.hpp"
 #include "case/caseDirectory.hpp"
 #include "case/overrides.hpp"
 #include "case/timeFolders.hpp"
@@ -9,14 +10,12 @@
 #include "functionObjects/datFile.hpp"
 #include "functionObjects/functionObject.hpp"
 #include "io/particleFile.hpp"
+#include "io/stagedFolder.hpp"
 #include "io/timeFolderWriter.hpp"
 #include "models/modelRegistry.hpp"
 #include "models/schemeSettings.hpp"
 #include "physics/motionSettings.hpp"
 #include "physics/tankMotion.hpp"
-#include "functionObjects/datFile.hpp"
-
-#include <optional>
 #include "setup/initialState.hpp"
 #include "setup/setupSettings.hpp"
 #include "solver/controlSettings.hpp"
@@ -48,18 +47,24 @@ std::string duration(double seconds)
     return buf;
 }
 
-// The folder to start from: the latest one holding particles.h5, or the one at startTime.
+// The folder to start from: the latest one, or the one at startTime. A time folder is complete
+// or absent when sphFoam writes it (io/stagedFolder.hpp), so one without particles.h5 was made
+// or damaged by hand: it stops the run rather than being passed over.
 TimeFolder startFolder(const CaseDirectory& caseDir, const ControlSettings& control)
 {
-    std::vector<TimeFolder> folders;
-    for (const TimeFolder& f : listTimeFolders(caseDir.root()))
-        if (fs::exists(f.path / "particles.h5")) folders.push_back(f);
+    const std::vector<TimeFolder> folders = listTimeFolders(caseDir.root());
     if (folders.empty())
         throw Error("no time folder with particles.h5 in case '" + caseDir.root().string() + "'; run caseSetup first");
-    if (control.startFrom == "latestTime") return folders.back();
+    const TimeFolder* start = control.startFrom == "latestTime" ? &folders.back() : nullptr;
     for (const TimeFolder& f : folders)
-        if (std::abs(f.time - control.startTime) <= 1e-9 * std::max(1.0, std::abs(f.time))) return f;
-    throw Error("system/controlDict: startTime " + timeName(control.startTime) + " has no time folder with particles.h5");
+        if (!start && std::abs(f.time - control.startTime) <= 1e-9 * std::max(1.0, std::abs(f.time))) start = &f;
+    if (!start)
+        throw Error("system/controlDict: startTime " + timeName(control.startTime) + " has no time folder with particles.h5");
+    const fs::path file = start->path / "particles.h5";
+    if (!fs::exists(file))
+        throw Error(file.string() + ": no such file: time folder " + start->name +
+                    " is incomplete (sphFoam does not write such folders); remove it, or run caseSetup if it is 0");
+    return *start;
 }
 
 // The box fluid particles must stay in: the tank interior plus its wall layers (one spacing
@@ -136,6 +141,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     }
     for (auto& fo : functions) fo->execute(solver.view());
 
+    double lastWritten = info.time;   // the start folder holds the start state
     auto write = [&](const char* why) {
         StateInfo out;
         out.time = solver.time();
@@ -152,6 +158,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
         }
         solver.sortById();
         io::writeTimeFolder<D>(caseDir, solver.particles(), out, !cl.noVTK());
+        lastWritten = solver.time();
         std::cout << why << " time " << timeName(solver.time()) << " (step " << solver.step() << ")\n" << std::flush;
     };
 
@@ -164,8 +171,9 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
         return std::min(control.endTime, k * control.writeInterval);
     };
     double target = nextWrite(solver.time());
+    const StopSignals stopSignals("sphFoam");
     try {
-        while (solver.time() < control.endTime * (1.0 - 1e-12)) {
+        while (solver.time() < control.endTime * (1.0 - 1e-12) && StopSignals::caught() == 0) {
             const double dt = solver.advance(target);
             solver.refreshDerivedFields();
             logTank();
@@ -191,6 +199,13 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     } catch (const SolverFailure& e) {
         write("Wrote the last good state at");
         throw Error(std::string(e.what()) + "; the last good state is in time folder " + timeName(solver.time()));
+    }
+    if (const int signal = StopSignals::caught()) {
+        if (solver.time() != lastWritten) write("Wrote");
+        std::cerr << "sphFoam: stopped by " << signalName(signal) << " at time " << timeName(solver.time()) << " (step "
+                  << solver.step() << "); the state is in time folder " << timeName(solver.time())
+                  << ", startFrom latestTime continues from it" << std::endl;
+        return 128 + signal;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - wallStart).count();
     const double steps = static_cast<double>(solver.step() - firstStep);
@@ -222,6 +237,7 @@ int runSolver(const CommandLine& cl)
                                     {"caseSetupDict", &dicts.setup, setupSettingsKeys()},
                                     {"motionProperties", &dicts.motion, motionSettingsKeys()}});
     const ControlSettings control = readControlSettings(dicts.control);
+    for (const std::string& line : io::recoverStagedFolders(caseDir.root())) std::cout << "sphFoam: " << line << '\n';
     const TimeFolder start = startFolder(caseDir, control);
     const int dimension = io::readParticleFileDimension(start.path / "particles.h5");
     if (dimension != readSetupDimension(dicts.setup))

@@ -1,5 +1,6 @@
 list(APPEND SPH_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/solverRun.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stopSignals.cpp
 )
 list(APPEND SPH_APP_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/postProcessCase.cpp
