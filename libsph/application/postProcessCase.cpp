@@ -63,8 +63,9 @@ PostProcessCase openPostProcessCase(const CommandLine& cl)
     }
     if (fs::exists(pc.caseDir.root() / "system/caseSetupDict")) {
         if (readSetupDimension(setup) != pc.dimension)
-            throw Error("system/caseSetupDict says dimension " + std::to_string(readSetupDimension(setup)) +
-                        " but the particle files are " + std::to_string(pc.dimension) + "D");
+            throw Error((pc.times.front().path / "particles.h5").string() + ": particle file of dimension " +
+                        std::to_string(pc.dimension) + ", but system/caseSetupDict says dimension " +
+                        std::to_string(readSetupDimension(setup)));
         if (pc.dimension == 2) readDomain<2>(setup, pc);
         else readDomain<3>(setup, pc);
     }

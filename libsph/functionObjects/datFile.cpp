@@ -5,6 +5,8 @@
 #include "core/error.hpp"
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <charconv>
 #include <system_error>
 
@@ -43,15 +45,22 @@ DatFile::DatFile(const fs::path& caseRoot, const std::string& name, double start
     fs::create_directories(folder, ec);
     if (ec) throw Error("cannot create folder '" + folder.string() + "': " + ec.message());
     out_.open(path_, std::ios::out | std::ios::trunc);
-    if (!out_) throw Error("cannot open '" + path_.string() + "' for writing");
+    if (!out_) throw Error("cannot open '" + path_.string() + "' for writing: " + std::strerror(errno));
+    errno = 0;
     for (const std::string& note : notes)
         out_ << "# " << note << '\n';
     out_ << "# time";
     for (const std::string& c : columns_)
         out_ << ' ' << c;
     out_ << '\n';
+    flushOrThrow();
+}
+
+void DatFile::flushOrThrow()
+{
     out_.flush();
-    if (!out_) throw Error("cannot write to '" + path_.string() + "'");
+    if (!out_)
+        throw Error("cannot write to '" + path_.string() + "'" + (errno != 0 ? ": " + std::string(std::strerror(errno)) : ""));
 }
 
 void DatFile::write(double time, const std::vector<double>& values)
@@ -66,9 +75,9 @@ void DatFile::write(double time, const std::vector<double>& values)
         appendNumber(row_, v);
     }
     row_ += '\n';
+    errno = 0;
     out_ << row_;
-    out_.flush();
-    if (!out_) throw Error("cannot write to '" + path_.string() + "'");
+    flushOrThrow();
 }
 
 } // namespace sph

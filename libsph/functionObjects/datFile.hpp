@@ -26,6 +26,8 @@ public:
     [[nodiscard]] const std::vector<std::string>& columns() const { return columns_; }
 
 private:
+    void flushOrThrow();   // sph::Error naming the file and errno's reason (callers zero errno first)
+
     std::filesystem::path path_;
     std::vector<std::string> columns_;
     std::ofstream out_;

@@ -7,7 +7,34 @@
 
 #include "core/error.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
 namespace sph::io {
+
+namespace {
+
+// A byte copy whose failure names the system's reason (std::filesystem::copy_file reports a
+// full disk as "Input/output error").
+void copyFile(const std::filesystem::path& from, const std::filesystem::path& to, const std::string& name)
+{
+    std::ifstream in(from, std::ios::binary);
+    if (!in) throw Error(name + ": cannot read it: " + std::strerror(errno));
+    errno = 0;
+    std::ofstream out(to, std::ios::binary | std::ios::trunc);
+    std::vector<char> buffer(1 << 16);
+    while (out && in) {
+        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        out.write(buffer.data(), in.gcount());
+    }
+    out.close();
+    if (!out || in.bad())
+        throw Error(name + ": cannot copy it to " + to.string() + ": " + (errno != 0 ? std::strerror(errno) : "write failed"));
+}
+
+} // namespace
 
 void writeExtraDatasets(const std::filesystem::path& file, const std::vector<ExtraDataset>& datasets)
 {
@@ -35,7 +62,7 @@ void writeExtraDatasets(const std::filesystem::path& file, const std::vector<Ext
                         " values, expected " + std::to_string(n) + " x " + std::to_string(d.components));
     }
     writeAtomically(file, [&](const std::filesystem::path& tmp) {
-        std::filesystem::copy_file(file, tmp, std::filesystem::copy_options::overwrite_existing);
+        copyFile(file, tmp, fileName);
         hdf5::File h5 = hdf5::openForUpdate(tmp, fileName);
         for (const ExtraDataset& d : datasets) {
             const auto columns = static_cast<hsize_t>(d.components);

@@ -11,8 +11,16 @@ namespace sph::io::hdf5 {
 namespace {
 
 // HDF5 prints its error stack to stderr by default; we report through sph::Error instead.
+// Before the library starts: no clean-up at exit. HDF5 1.10 crashes in it (H5F__close_cb) when
+// a file failed to close, e.g. on a full disk, which would turn one clear error line into a
+// segmentation fault; every file is closed explicitly, so the clean-up has nothing to save.
 void silenceErrorStack()
 {
+    static const bool once = [] {
+        H5dont_atexit();
+        return true;
+    }();
+    (void)once;
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 

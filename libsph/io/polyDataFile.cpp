@@ -8,12 +8,15 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
+#include <cstring>
 #include <string>
 
 namespace sph::io {
@@ -32,6 +35,10 @@ void collectError(vtkObject*, unsigned long, void* clientData, void* callData)
     if (const auto colon = text.find("): "); colon != std::string::npos) text.erase(0, colon + 3);
     first = text.empty() ? "unknown VTK error" : text;
 }
+
+// A full disk (ENOSPC, EDQUOT) or a file-size limit (EFBIG) in the words of the system: VTK
+// reports these only as an error code, with a message about its pipeline.
+bool outOfSpace(int error) { return error == ENOSPC || error == EDQUOT || error == EFBIG; }
 
 } // namespace
 
@@ -52,7 +59,12 @@ void writePolyData(const std::filesystem::path& file, vtkPolyData* poly)
         writer->EncodeAppendedDataOff(); // raw binary, not base64
         writer->SetCompressorTypeToZLib();
         writer->SetHeaderTypeToUInt64(); // block sizes beyond 4 GiB
-        if (writer->Write() != 1 || !message.empty())
+        errno = 0;
+        const int written = writer->Write();
+        const int error = errno;
+        if (outOfSpace(error) || writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError)
+            message = outOfSpace(error) ? std::strerror(error) : "out of disk space";
+        if (written != 1 || !message.empty())
             throw Error(name + ": cannot write VTK file " + tmp.string() + (message.empty() ? "" : ": " + message));
     });
 }
