@@ -24,7 +24,7 @@ function(sph_test name)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
-foreach(area core dictionary case io kernel neighbour setup operators freeSurface solver motion deltaStar riemann energy functionObjects apps utilities)
+foreach(area core dictionary case io kernel neighbour setup operators freeSurface solver motion deltaStar riemann energy functionObjects apps utilities faults badInput)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

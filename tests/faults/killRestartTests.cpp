@@ -1,0 +1,92 @@
+// sphFoam killed with SIGKILL at many moments, during writes included: every time folder on disk
+// is complete, each restart continues from the latest one, and the end state is the straight
+// run's bit for bit.
+#include "caseState.hpp"
+#include "faultCase.hpp"
+#include "runTool.hpp"
+#include "toolProcess.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <random>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace sphTest;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// A write every step or two: most of the wall time is spent writing time folders.
+const std::vector<std::string> frequentWrites{"endTime=0.3", "writeInterval=0.005"};
+
+double secondsOf(const std::string& command, const fs::path& caseDir, const std::vector<std::string>& settings)
+{
+    const auto start = Clock::now();
+    const ToolResult r = runTool(command, solverCommandLine(caseDir, settings));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+} // namespace
+
+TEST_CASE("sphFoam killed at many moments leaves complete time folders, and the restarts end in the straight run's "
+          "state",
+          "[faults][kill]")
+{
+    const fs::path straight = setUpFaultCase("killStraight");
+    const fs::path killed = setUpFaultCase("killed");
+    const double runSeconds = secondsOf("sphFoam", straight, frequentWrites);
+    // Start-up alone: the straight case is at endTime already, sphFoam reads it and stops.
+    const double startSeconds = secondsOf("sphFoam", straight, frequentWrites);
+    REQUIRE(fs::exists(straight / "0.3" / "particles.h5"));
+
+    // Each attempt restarts from the latest folder and is killed at a random moment: in the
+    // start-up, while stepping or while writing. On average it gets 1/12 of the run done.
+    constexpr int attempts = 24;
+    std::minstd_rand random(20261213);
+    std::uniform_real_distribution<double> startPart(0.3, 1.2), runPart(0.0, 2.0 * (runSeconds - startSeconds) / 12.0);
+    int kills = 0, killsDuringWrite = 0;
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+        const std::string latest = latestTimeName(killed);
+        ToolProcess run("sphFoam", solverArguments(killed, frequentWrites), killed.parent_path() / "log.stdout",
+                        killed.parent_path() / "log.stderr");
+        const double delay = startPart(random) * startSeconds + runPart(random);
+        std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+        if (run.finished()) break;   // it reached endTime
+        run.signal(SIGKILL);
+        REQUIRE(run.wait() == 128 + SIGKILL);
+        ++kills;
+        killsDuringWrite += stagingFolders(killed).empty() ? 0 : 1;
+        INFO("attempt " << attempt << ", killed after " << delay << " s, started from " << latest);
+        const std::string started = readText(killed.parent_path() / "log.stdout");
+        if (started.find("Starting from time") != std::string::npos)
+            CHECK(started.find("Starting from time " + latest + " ") != std::string::npos);
+        for (const std::string& problem : incompleteTimeFolders(killed)) FAIL_CHECK(problem);
+    }
+    const ToolResult last = runTool("sphFoam", solverCommandLine(killed, frequentWrites));
+    INFO(last.output);
+    REQUIRE(last.exitCode == 0);
+    CHECK(stagingFolders(killed).empty());
+    CHECK(incompleteTimeFolders(killed).empty());
+    // The kills must have hit writes, or this test proves nothing about them.
+    INFO(kills << " kills, " << killsDuringWrite << " during a write");
+    CHECK(kills >= attempts / 2);
+    CHECK(killsDuringWrite >= 1);
+    // Every folder the interrupted runs wrote is the straight run's, the end state included.
+    int compared = 0;
+    for (const auto& item : fs::directory_iterator(killed)) {
+        const fs::path file = item.path() / "particles.h5";
+        if (!fs::exists(file) || item.path().filename() == "0") continue;
+        INFO("time folder " << item.path().filename().string());
+        CHECK(stateDifference(straight / item.path().filename() / "particles.h5", file).empty());
+        ++compared;
+    }
+    CHECK(compared >= 1);
+    CHECK(stateDifference(straight / "0.3" / "particles.h5", killed / "0.3" / "particles.h5").empty());
+    fs::remove_all(straight.parent_path());
+    fs::remove_all(killed.parent_path());
+}
