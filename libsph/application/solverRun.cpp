@@ -238,6 +238,8 @@ int runSolver(const CommandLine& cl)
                                     {"motionProperties", &dicts.motion, motionSettingsKeys()}});
     const ControlSettings control = readControlSettings(dicts.control);
     for (const std::string& line : io::recoverStagedFolders(caseDir.root())) std::cout << "sphFoam: " << line << '\n';
+    // A run killed between publishing a folder and rewriting the .pvd left it one time short.
+    if (!cl.noVTK() && fs::exists(caseDir.pvdFile())) io::refreshPvd(caseDir);
     const TimeFolder start = startFolder(caseDir, control);
     const int dimension = io::readParticleFileDimension(start.path / "particles.h5");
     if (dimension != readSetupDimension(dicts.setup))
