@@ -42,7 +42,7 @@ StopSignals::StopSignals(const std::string& application)
     struct sigaction action {};
     action.sa_handler = onStopSignal;
     sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESTART;   // file writes in progress go on rather than fail with EINTR
+    action.sa_flags = SA_RESTART; // file writes in progress go on rather than fail with EINTR
     sigaction(SIGINT, &action, &previousInt_);
     sigaction(SIGTERM, &action, &previousTerm_);
 }
@@ -53,7 +53,10 @@ StopSignals::~StopSignals()
     sigaction(SIGTERM, &previousTerm_, nullptr);
 }
 
-int StopSignals::caught() { return caughtSignal; }
+int StopSignals::caught()
+{
+    return caughtSignal;
+}
 
 std::string signalName(int signal)
 {

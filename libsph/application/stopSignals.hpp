@@ -10,17 +10,17 @@
 namespace sph {
 
 class StopSignals {
-public:
+  public:
     // `application` starts the line printed on the second signal.
     explicit StopSignals(const std::string& application);
-    ~StopSignals();   // restores the previous handlers
+    ~StopSignals(); // restores the previous handlers
     StopSignals(const StopSignals&) = delete;
     StopSignals& operator=(const StopSignals&) = delete;
 
     // The first signal caught (SIGINT, SIGTERM), 0 if none.
     [[nodiscard]] static int caught();
 
-private:
+  private:
     struct sigaction previousInt_ {};
     struct sigaction previousTerm_ {};
 };

@@ -4,9 +4,9 @@
 #include "core/error.hpp"
 
 #include <cerrno>
-#include <fcntl.h>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <system_error>
 
 namespace sph::io {
@@ -48,21 +48,29 @@ bool exchangeFolders(const fs::path& a, const fs::path& b)
     if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0) return true;
     const int error = errno;
     if (error == EINVAL || error == ENOSYS || error == ENOTSUP) return false;
-    throw Error("cannot replace folder '" + b.string() + "' by '" + a.string() + "': " + std::strerror(error));
+    throw Error("cannot replace folder '" + b.string() + "' by '" + a.string() +
+                "': " + std::strerror(error));
 }
 
 void renameFolder(const fs::path& from, const fs::path& to)
 {
     std::error_code ec;
     fs::rename(from, to, ec);
-    if (ec) throw Error("cannot rename folder '" + from.string() + "' to '" + to.string() + "': " + ec.message());
+    if (ec)
+        throw Error("cannot rename folder '" + from.string() + "' to '" + to.string() + "': " + ec.message());
 }
 
 } // namespace
 
-fs::path stagingFolder(const fs::path& folder) { return hiddenSibling(folder, stagingSuffix); }
+fs::path stagingFolder(const fs::path& folder)
+{
+    return hiddenSibling(folder, stagingSuffix);
+}
 
-fs::path retiredFolder(const fs::path& folder) { return hiddenSibling(folder, retiredSuffix); }
+fs::path retiredFolder(const fs::path& folder)
+{
+    return hiddenSibling(folder, retiredSuffix);
+}
 
 fs::path beginStagedFolder(const fs::path& folder)
 {
@@ -70,8 +78,9 @@ fs::path beginStagedFolder(const fs::path& folder)
     removeFolder(staging);
     std::error_code ec;
     fs::create_directory(staging, ec);
-    if (ec) throw Error("cannot create time folder '" + folder.string() + "' (as " + staging.filename().string() +
-                        "): " + ec.message());
+    if (ec)
+        throw Error("cannot create time folder '" + folder.string() + "' (as " + staging.filename().string() +
+                    "): " + ec.message());
     return staging;
 }
 
@@ -83,7 +92,7 @@ void publishStagedFolder(const fs::path& staging, const fs::path& folder)
         return;
     }
     if (exchangeFolders(staging, folder)) {
-        removeFolder(staging);   // now holds the old folder
+        removeFolder(staging); // now holds the old folder
         return;
     }
     // No atomic swap here: retire the old folder first; recoverStagedFolders puts it back if
@@ -103,8 +112,10 @@ std::vector<std::string> recoverStagedFolders(const fs::path& parent)
     for (const auto& item : fs::directory_iterator(parent, ec)) {
         if (!item.is_directory()) continue;
         const std::string name = item.path().filename().string();
-        if (!visibleName(name, stagingSuffix).empty()) staged.push_back(item.path());
-        else if (!visibleName(name, retiredSuffix).empty()) retired.push_back(item.path());
+        if (!visibleName(name, stagingSuffix).empty())
+            staged.push_back(item.path());
+        else if (!visibleName(name, retiredSuffix).empty())
+            retired.push_back(item.path());
     }
     if (ec) throw Error("cannot read folder '" + parent.string() + "': " + ec.message());
     for (const fs::path& s : staged) {
@@ -119,8 +130,8 @@ std::vector<std::string> recoverStagedFolders(const fs::path& parent)
             continue;
         }
         renameFolder(r, folder);
-        lines.push_back("restored time folder " + folder.filename().string() + " from " + r.filename().string() +
-                        " (a replacement was interrupted)");
+        lines.push_back("restored time folder " + folder.filename().string() + " from " +
+                        r.filename().string() + " (a replacement was interrupted)");
     }
     return lines;
 }

@@ -23,22 +23,24 @@ namespace {
 constexpr int skipped = 77;
 
 struct Outcome {
-    int code = 0;                        // 0 pass, 1 fail, 77 skipped
+    int code = 0; // 0 pass, 1 fail, 77 skipped
     std::vector<std::string> failures;
     RunResult run;
     Breakage breakage;
-    std::string stderrLine;              // with "<case>" for the case folder
+    std::string stderrLine; // with "<case>" for the case folder
 };
 
 std::string withCasePlaceholder(std::string text, const std::string& casePath)
 {
-    for (std::size_t at; (at = text.find(casePath)) != std::string::npos;) text.replace(at, casePath.size(), "<case>");
+    for (std::size_t at; (at = text.find(casePath)) != std::string::npos;)
+        text.replace(at, casePath.size(), "<case>");
     return text;
 }
 
 Outcome runRow(const Row& row, const fs::path& basesDir)
 {
-    const fs::path scratch = fs::temp_directory_path() / ("sphFoam-badInput-" + row.name + "-" + std::to_string(::getpid()));
+    const fs::path scratch =
+        fs::temp_directory_path() / ("sphFoam-badInput-" + row.name + "-" + std::to_string(::getpid()));
     const fs::path caseDir = scratch / "tank2D";
     fs::remove_all(scratch);
     fs::create_directories(scratch);
@@ -49,8 +51,9 @@ Outcome runRow(const Row& row, const fs::path& basesDir)
         makeWritable(caseDir);
         fs::remove_all(scratch);
         o.code = skipped;
-        o.failures.push_back("SKIP: running as root and no user namespace (unshare -U) here, so a chmod -R a-w case "
-                             "stays writable for the application: nothing to test");
+        o.failures.push_back(
+            "SKIP: running as root and no user namespace (unshare -U) here, so a chmod -R a-w case "
+            "stays writable for the application: nothing to test");
         return o;
     }
     const Snapshot before = takeSnapshot(caseDir);
@@ -61,21 +64,26 @@ Outcome runRow(const Row& row, const fs::path& basesDir)
     o.stderrLine = withCasePlaceholder(o.run.err, caseDir.string());
     if (!o.stderrLine.empty() && o.stderrLine.back() == '\n') o.stderrLine.pop_back();
     if (o.run.exitCode != row.exitCode)
-        o.failures.push_back("exit code " + std::to_string(o.run.exitCode) + ", expected " + std::to_string(row.exitCode));
+        o.failures.push_back("exit code " + std::to_string(o.run.exitCode) + ", expected " +
+                             std::to_string(row.exitCode));
     const auto lines = std::count(o.run.err.begin(), o.run.err.end(), '\n');
     if (lines != 1) o.failures.push_back(std::to_string(lines) + " lines on stderr, expected one");
     if (!std::regex_search(o.stderrLine, std::regex(row.message)))
         o.failures.push_back("the message does not match /" + row.message + "/");
-    for (const std::string& c : changed) o.failures.push_back("already written: " + c);
+    for (const std::string& c : changed)
+        o.failures.push_back("already written: " + c);
     o.code = o.failures.empty() ? 0 : 1;
-    if (o.code == 0) fs::remove_all(scratch);
-    else o.failures.push_back("case kept in " + scratch.string());
+    if (o.code == 0)
+        fs::remove_all(scratch);
+    else
+        o.failures.push_back("case kept in " + scratch.string());
     return o;
 }
 
 std::string markdownCell(std::string text)
 {
-    for (std::size_t at = 0; (at = text.find('|', at)) != std::string::npos; at += 2) text.replace(at, 1, "\\|");
+    for (std::size_t at = 0; (at = text.find('|', at)) != std::string::npos; at += 2)
+        text.replace(at, 1, "\\|");
     return text;
 }
 
@@ -92,11 +100,13 @@ int runOne(const std::vector<Row>& rows, const std::string& name, const fs::path
     for (const Row& row : rows) {
         if (row.name != name) continue;
         const Outcome o = runRow(row, basesDir);
-        std::cout << "row " << row.name << " (table line " << row.line << "): " << o.breakage.description << "\n"
-                  << "command: " << o.run.command << "\nexit code: " << o.run.exitCode << "\nstderr: " << o.stderrLine
-                  << "\n";
+        std::cout << "row " << row.name << " (table line " << row.line << "): " << o.breakage.description
+                  << "\n"
+                  << "command: " << o.run.command << "\nexit code: " << o.run.exitCode
+                  << "\nstderr: " << o.stderrLine << "\n";
         if (o.code != 0) std::cout << "stdout:\n" << o.run.out;
-        for (const std::string& f : o.failures) std::cout << (o.code == skipped ? "" : "FAIL: ") << f << "\n";
+        for (const std::string& f : o.failures)
+            std::cout << (o.code == skipped ? "" : "FAIL: ") << f << "\n";
         if (o.code == 0) std::cout << "PASS\n";
         return o.code;
     }
@@ -106,7 +116,8 @@ int runOne(const std::vector<Row>& rows, const std::string& name, const fs::path
 
 int printMarkdown(const std::vector<Row>& rows)
 {
-    const fs::path basesDir = fs::temp_directory_path() / ("sphFoam-badInput-bases-" + std::to_string(::getpid()));
+    const fs::path basesDir =
+        fs::temp_directory_path() / ("sphFoam-badInput-bases-" + std::to_string(::getpid()));
     prepareBases(basesDir);
     std::cout << "| # | application | base | broken input | message (stderr) | exit |\n"
                  "| --- | --- | --- | --- | --- | --- |\n";
@@ -116,8 +127,8 @@ int printMarkdown(const std::vector<Row>& rows)
         failed += o.code == 1 ? 1 : 0;
         std::cout << "| " << ++n << " | " << code(o.run.command) << " | " << row.base << " | "
                   << markdownCell(o.breakage.description) << " | "
-                  << (o.code == skipped ? "(skipped)" : code(o.stderrLine)) << " | "
-                  << o.run.exitCode << (o.code == 1 ? " **FAILS**" : "") << " |\n";
+                  << (o.code == skipped ? "(skipped)" : code(o.stderrLine)) << " | " << o.run.exitCode
+                  << (o.code == 1 ? " **FAILS**" : "") << " |\n";
     }
     fs::remove_all(basesDir);
     return failed == 0 ? 0 : 1;
@@ -139,6 +150,7 @@ int main(int argc, char** argv)
         std::cerr << "badInputCase: " << e.what() << "\n";
         return 2;
     }
-    std::cerr << "usage: badInputCase TABLE --prepare DIR | badInputCase TABLE NAME DIR | badInputCase TABLE --markdown\n";
+    std::cerr << "usage: badInputCase TABLE --prepare DIR | badInputCase TABLE NAME DIR | badInputCase TABLE "
+                 "--markdown\n";
     return 2;
 }

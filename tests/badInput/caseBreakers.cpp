@@ -78,7 +78,8 @@ void prepareCase(const fs::path& caseDir, const std::string& base)
 {
     const fs::path source = fs::path(SPH_SOURCE_DIR) / "tests" / "badInput" / caseDir.filename();
     fs::create_directories(caseDir);
-    for (const char* part : {"system", "constant"}) fs::copy(source / part, caseDir / part, fs::copy_options::recursive);
+    for (const char* part : {"system", "constant"})
+        fs::copy(source / part, caseDir / part, fs::copy_options::recursive);
     if (base == "fresh") return;
     runOrThrow("caseSetup", caseDir);
     if (base == "run") runOrThrow("sphFoam", caseDir);
@@ -89,7 +90,8 @@ void prepareCase(const fs::path& caseDir, const std::string& base)
 void prepareBases(const fs::path& dir)
 {
     fs::remove_all(dir);
-    for (const char* base : {"fresh", "setUp", "run"}) prepareCase(dir / base / "tank2D", base);
+    for (const char* base : {"fresh", "setUp", "run"})
+        prepareCase(dir / base / "tank2D", base);
     prepareCase(dir / "tank3D", "setUp");
 }
 
@@ -97,7 +99,8 @@ void copyBase(const fs::path& basesDir, const std::string& base, const fs::path&
 {
     const fs::path source = basesDir / base / "tank2D";
     if (!fs::is_directory(source))
-        throw std::runtime_error("no prepared case " + source.string() + " (run the test 'badInput: prepare' first)");
+        throw std::runtime_error("no prepared case " + source.string() +
+                                 " (run the test 'badInput: prepare' first)");
     fs::create_directories(caseDir.parent_path());
     fs::copy(source, caseDir, fs::copy_options::recursive);
 }
@@ -108,10 +111,13 @@ Breakage breakCase(const fs::path& caseDir, const std::string& actions, const fs
     const std::vector<std::string> w = words(actions);
     std::size_t i = 0;
     auto next = [&](const std::string& action) {
-        if (i >= w.size() || w[i] == "&&") throw std::runtime_error(action + ": missing argument in '" + actions + "'");
+        if (i >= w.size() || w[i] == "&&")
+            throw std::runtime_error(action + ": missing argument in '" + actions + "'");
         return w[i++];
     };
-    auto describe = [&b](const std::string& text) { b.description += (b.description.empty() ? "" : "; ") + text; };
+    auto describe = [&b](const std::string& text) {
+        b.description += (b.description.empty() ? "" : "; ") + text;
+    };
     while (i < w.size()) {
         const std::string action = w[i++];
         if (action == "&&" || action == "-") continue;
@@ -119,7 +125,8 @@ Breakage breakCase(const fs::path& caseDir, const std::string& actions, const fs
             const std::string file = next(action), from = next(action), to = next(action);
             std::string text = readFile(caseDir / file);
             const auto at = text.find(from);
-            if (at == std::string::npos) throw std::runtime_error("replace: '" + from + "' is not in " + file);
+            if (at == std::string::npos)
+                throw std::runtime_error("replace: '" + from + "' is not in " + file);
             text.replace(at, from.size(), to);
             writeFile(caseDir / file, text);
             describe(file + ": `" + from + "` → `" + to + "`");
@@ -138,7 +145,8 @@ Breakage breakCase(const fs::path& caseDir, const std::string& actions, const fs
             describe(file + " cut to half its size");
         } else if (action == "foreign3D") {
             const std::string file = next(action);
-            fs::copy_file(basesDir / "tank3D" / "0" / "particles.h5", caseDir / file, fs::copy_options::overwrite_existing);
+            fs::copy_file(basesDir / "tank3D" / "0" / "particles.h5", caseDir / file,
+                          fs::copy_options::overwrite_existing);
             describe(file + " replaced by a 3D case's");
         } else if (action == "readOnly") {
             b.readOnly = true;
@@ -155,10 +163,13 @@ Breakage breakCase(const fs::path& caseDir, const std::string& actions, const fs
     return b;
 }
 
-void makeWritable(const fs::path& caseDir) { setWritable(caseDir, true); }
+void makeWritable(const fs::path& caseDir)
+{
+    setWritable(caseDir, true);
+}
 
-RunResult runApplication(const std::string& application, const std::string& arguments, const fs::path& caseDir,
-                         const Breakage& breakage)
+RunResult runApplication(const std::string& application, const std::string& arguments,
+                         const fs::path& caseDir, const Breakage& breakage)
 {
     const fs::path out = caseDir.parent_path() / (application + ".stdout");
     const fs::path err = caseDir.parent_path() / (application + ".stderr");
@@ -168,12 +179,14 @@ RunResult runApplication(const std::string& application, const std::string& argu
     argv.push_back("-case");
     argv.push_back(caseDir.string());
     std::istringstream extra(arguments);
-    for (std::string word; extra >> word;) argv.push_back(word);
+    for (std::string word; extra >> word;)
+        argv.push_back(word);
 
     RunResult r;
     r.command = application + " -case <case>" + (arguments.empty() ? "" : " " + arguments);
     if (breakage.fileLimit > 0)
-        r.command = "sh -c \"trap '' XFSZ; ulimit -f " + std::to_string(breakage.fileLimit / 512) + "; " + r.command + "\"";
+        r.command = "sh -c \"trap '' XFSZ; ulimit -f " + std::to_string(breakage.fileLimit / 512) + "; " +
+                    r.command + "\"";
 
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork failed");
@@ -187,7 +200,8 @@ RunResult runApplication(const std::string& application, const std::string& argu
             if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(126);
         }
         std::vector<char*> args;
-        for (std::string& a : argv) args.push_back(a.data());
+        for (std::string& a : argv)
+            args.push_back(a.data());
         args.push_back(nullptr);
         ::execvp(args[0], args.data());
         ::_exit(127);
@@ -208,8 +222,8 @@ bool readOnlyWorks(const fs::path& scratch)
     fs::create_directories(probe / "closed");
     fs::permissions(probe / "closed", fs::perms::owner_read | fs::perms::owner_exec);
     const std::string command = std::string(::geteuid() == 0 ? "unshare -U " : "") + "sh -c 'touch " +
-                                (probe / "open").string() + " && ! touch " + (probe / "closed" / "x").string() +
-                                "' 2>/dev/null";
+                                (probe / "open").string() + " && ! touch " +
+                                (probe / "closed" / "x").string() + "' 2>/dev/null";
     const int status = std::system(command.c_str());
     fs::permissions(probe / "closed", fs::perms::owner_all);
     const bool works = WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(probe / "open") &&

@@ -18,8 +18,8 @@ namespace badInput {
 
 struct Breakage {
     bool readOnly = false;
-    std::uintmax_t fileLimit = 0;   // bytes, 0: none
-    std::string description;        // the actions in words, for docs/robustness.md
+    std::uintmax_t fileLimit = 0; // bytes, 0: none
+    std::string description;      // the actions in words, for docs/robustness.md
 };
 
 // The prepared cases the rows start from, made once per CTest run (a fixture) in `dir`:
@@ -28,7 +28,8 @@ struct Breakage {
 void prepareBases(const std::filesystem::path& dir);
 
 // A copy of the prepared case of `base` in `caseDir`.
-void copyBase(const std::filesystem::path& basesDir, const std::string& base, const std::filesystem::path& caseDir);
+void copyBase(const std::filesystem::path& basesDir, const std::string& base,
+              const std::filesystem::path& caseDir);
 
 // Applies `actions` to the case. Throws std::runtime_error on an action that cannot be applied
 // (the table is out of date).
@@ -41,7 +42,7 @@ void makeWritable(const std::filesystem::path& caseDir);
 struct RunResult {
     int exitCode = 0;
     std::string out, err;
-    std::string command;   // as a user would type it, "<case>" for the case folder
+    std::string command; // as a user would type it, "<case>" for the case folder
 };
 
 // Runs "<bin>/<application> -case DIR arguments" as `breakage` says; stdout and stderr are

@@ -26,8 +26,10 @@ std::vector<std::string> changedFiles(const Snapshot& before, const Snapshot& af
     std::vector<std::string> changed;
     for (const auto& [file, bytes] : before) {
         const auto it = after.find(file);
-        if (it == after.end()) changed.push_back(file + " was removed");
-        else if (it->second != bytes) changed.push_back(file + " was changed");
+        if (it == after.end())
+            changed.push_back(file + " was removed");
+        else if (it->second != bytes)
+            changed.push_back(file + " was changed");
     }
     return changed;
 }

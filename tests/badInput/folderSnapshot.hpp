@@ -8,7 +8,7 @@
 
 namespace badInput {
 
-using Snapshot = std::map<std::string, std::string>;   // relative path -> bytes
+using Snapshot = std::map<std::string, std::string>; // relative path -> bytes
 
 [[nodiscard]] Snapshot takeSnapshot(const std::filesystem::path& folder);
 

@@ -30,7 +30,8 @@ std::vector<Row> readTable(const std::filesystem::path& table)
         for (int k = 0; k < 5; ++k) {
             const std::size_t bar = text.find('|', start);
             if (bar == std::string::npos)
-                throw std::runtime_error(table.string() + ":" + std::to_string(line) + ": expected 6 fields separated by '|'");
+                throw std::runtime_error(table.string() + ":" + std::to_string(line) +
+                                         ": expected 6 fields separated by '|'");
             fields.push_back(trimmed(text.substr(start, bar - start)));
             start = bar + 1;
         }

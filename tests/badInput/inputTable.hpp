@@ -9,14 +9,14 @@
 namespace badInput {
 
 struct Row {
-    std::string name;         // the CTest name after "badInput: "
-    std::string base;         // fresh | setUp | run: how far the case gets before it is broken
-    std::string application;  // caseSetup, sphFoam, ...
-    std::string arguments;    // after "-case DIR"
-    std::string breakage;     // actions, see caseBreakers.hpp
+    std::string name;        // the CTest name after "badInput: "
+    std::string base;        // fresh | setUp | run: how far the case gets before it is broken
+    std::string application; // caseSetup, sphFoam, ...
+    std::string arguments;   // after "-case DIR"
+    std::string breakage;    // actions, see caseBreakers.hpp
     int exitCode = 1;
-    std::string message;      // ECMAScript regex the one stderr line must match
-    int line = 0;             // in the table file
+    std::string message; // ECMAScript regex the one stderr line must match
+    int line = 0;        // in the table file
 };
 
 // Every row; throws std::runtime_error "table:line: ..." on a malformed row.

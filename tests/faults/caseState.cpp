@@ -29,7 +29,8 @@ std::vector<std::string> incompleteTimeFolders(const fs::path& caseDir)
         }
         for (const auto& item : fs::directory_iterator(f.path)) {
             const std::string name = item.path().filename().string();
-            if (name != "particles.h5" && name != "particles.vtp") problems.push_back(f.name + " holds " + name);
+            if (name != "particles.h5" && name != "particles.vtp")
+                problems.push_back(f.name + " holds " + name);
         }
         if (!fs::exists(f.path / "particles.vtp")) problems.push_back(f.name + " has no particles.vtp");
     }
@@ -39,7 +40,8 @@ std::vector<std::string> incompleteTimeFolders(const fs::path& caseDir)
         const std::regex entry("file=\"([^\"]+)\"");
         for (auto m = std::sregex_iterator(pvd.begin(), pvd.end(), entry); m != std::sregex_iterator(); ++m)
             if (!fs::exists(caseDir / (*m)[1].str()))
-                problems.push_back(item.path().filename().string() + " names " + (*m)[1].str() + ", which does not exist");
+                problems.push_back(item.path().filename().string() + " names " + (*m)[1].str() +
+                                   ", which does not exist");
     }
     return problems;
 }
@@ -49,7 +51,8 @@ std::vector<std::string> stagingFolders(const fs::path& caseDir)
     std::vector<std::string> found;
     for (const auto& item : fs::directory_iterator(caseDir)) {
         const std::string name = item.path().filename().string();
-        if (item.is_directory() && name.size() > 9 && name[0] == '.' && name.ends_with(".writing")) found.push_back(name);
+        if (item.is_directory() && name.size() > 9 && name[0] == '.' && name.ends_with(".writing"))
+            found.push_back(name);
     }
     return found;
 }
@@ -68,9 +71,11 @@ std::string stateDifference(const fs::path& a, const fs::path& b)
     if (ia.time != ib.time || ia.step != ib.step)
         return "time/step " + sph::timeName(ia.time) + "/" + std::to_string(ia.step) + " against " +
                sph::timeName(ib.time) + "/" + std::to_string(ib.step);
-    if (pa.size() != pb.size()) return std::to_string(pa.size()) + " particles against " + std::to_string(pb.size());
+    if (pa.size() != pb.size())
+        return std::to_string(pa.size()) + " particles against " + std::to_string(pb.size());
     std::map<std::int64_t, std::size_t> rowOfId;
-    for (std::size_t i = 0; i < pb.size(); ++i) rowOfId[pb.id[i]] = i;
+    for (std::size_t i = 0; i < pb.size(); ++i)
+        rowOfId[pb.id[i]] = i;
     std::size_t differ = 0;
     double dr = 0.0;
     for (std::size_t i = 0; i < pa.size(); ++i) {
@@ -78,7 +83,8 @@ std::string stateDifference(const fs::path& a, const fs::path& b)
         if (it == rowOfId.end()) return "particle id " + std::to_string(pa.id[i]) + " only in " + a.string();
         const std::size_t j = it->second;
         const bool same = pa.position[i] == pb.position[j] && pa.velocity[i] == pb.velocity[j] &&
-                          pa.density[i] == pb.density[j] && pa.pressure[i] == pb.pressure[j] && pa.mass[i] == pb.mass[j];
+                          pa.density[i] == pb.density[j] && pa.pressure[i] == pb.pressure[j] &&
+                          pa.mass[i] == pb.mass[j];
         if (!same) {
             ++differ;
             dr = std::max(dr, (pa.position[i] - pb.position[j]).norm());

@@ -16,7 +16,8 @@ std::filesystem::path setUpFaultCase(const std::string& tag)
     return c;
 }
 
-std::vector<std::string> solverArguments(const std::filesystem::path& caseDir, const std::vector<std::string>& settings)
+std::vector<std::string> solverArguments(const std::filesystem::path& caseDir,
+                                         const std::vector<std::string>& settings)
 {
     std::vector<std::string> words{"-case", caseDir.string()};
     for (const std::string& s : settings) {
@@ -29,7 +30,8 @@ std::vector<std::string> solverArguments(const std::filesystem::path& caseDir, c
 std::string solverCommandLine(const std::filesystem::path& caseDir, const std::vector<std::string>& settings)
 {
     std::string line;
-    for (const std::string& w : solverArguments(caseDir, settings)) line += (line.empty() ? "" : " ") + w;
+    for (const std::string& w : solverArguments(caseDir, settings))
+        line += (line.empty() ? "" : " ") + w;
     return line;
 }
 

@@ -11,7 +11,8 @@ namespace sphTest {
 std::filesystem::path setUpFaultCase(const std::string& tag);
 
 // "-case DIR" followed by "-set key=value" for each setting, as separate arguments.
-std::vector<std::string> solverArguments(const std::filesystem::path& caseDir, const std::vector<std::string>& settings);
+std::vector<std::string> solverArguments(const std::filesystem::path& caseDir,
+                                         const std::vector<std::string>& settings);
 
 // The same as one command-line string for runTool.
 std::string solverCommandLine(const std::filesystem::path& caseDir, const std::vector<std::string>& settings);

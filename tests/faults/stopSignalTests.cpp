@@ -42,12 +42,14 @@ Stopped stopRun(const fs::path& c, int signal, int count)
     const fs::path out = c.parent_path() / "log.stdout", err = c.parent_path() / "log.stderr";
     ToolProcess run("sphFoam", solverArguments(c, longRun), out, err);
     REQUIRE(waitForText(out, "Wrote time 0.05 ", std::chrono::seconds(20)));
-    for (int k = 0; k < count; ++k) run.signal(signal);
+    for (int k = 0; k < count; ++k)
+        run.signal(signal);
     Stopped s;
     s.exitCode = run.wait();
     s.err = readText(err);
     std::smatch m;
-    if (std::regex_search(s.err, m, std::regex(R"(the state is in time folder (\S+),)"))) s.folder = m[1].str();
+    if (std::regex_search(s.err, m, std::regex(R"(the state is in time folder (\S+),)")))
+        s.folder = m[1].str();
     return s;
 }
 
@@ -69,14 +71,16 @@ void checkStopBySignal(int signal, const std::string& name, const std::string& t
     INFO("stderr:\n" << s.err);
     CHECK(s.exitCode == 128 + signal);
     CHECK(std::count(s.err.begin(), s.err.end(), '\n') == 1);
-    const std::regex line("^sphFoam: stopped by " + name +
-                          R"( at time (\S+) \(step \d+\); the state is in time folder (\S+), startFrom latestTime continues from it\n$)");
+    const std::regex line(
+        "^sphFoam: stopped by " + name +
+        R"( at time (\S+) \(step \d+\); the state is in time folder (\S+), startFrom latestTime continues from it\n$)");
     std::smatch m;
     REQUIRE(std::regex_match(s.err, m, line));
     CHECK(m[1].str() == s.folder);
     CHECK(s.folder != "1");
     CHECK(latestTimeName(c) == s.folder);
-    for (const std::string& problem : incompleteTimeFolders(c)) FAIL_CHECK(problem);
+    for (const std::string& problem : incompleteTimeFolders(c))
+        FAIL_CHECK(problem);
     // The function objects' output reaches the stop: the conservation log's last row is its time.
     CHECK(std::stod(lastRowTime(c / "postProcessing" / "conservation" / "0" / "conservation.dat")) ==
           Approx(std::stod(s.folder)).epsilon(1e-12));
@@ -87,19 +91,22 @@ void checkStopBySignal(int signal, const std::string& name, const std::string& t
 
 } // namespace
 
-TEST_CASE("sphFoam stopped by SIGINT writes its state, exits 130 and continues to the straight run's end state",
-          "[faults][signal]")
+TEST_CASE(
+    "sphFoam stopped by SIGINT writes its state, exits 130 and continues to the straight run's end state",
+    "[faults][signal]")
 {
     checkStopBySignal(SIGINT, "SIGINT", "sigint");
 }
 
-TEST_CASE("sphFoam stopped by SIGTERM writes its state, exits 143 and continues to the straight run's end state",
-          "[faults][signal]")
+TEST_CASE(
+    "sphFoam stopped by SIGTERM writes its state, exits 143 and continues to the straight run's end state",
+    "[faults][signal]")
 {
     checkStopBySignal(SIGTERM, "SIGTERM", "sigterm");
 }
 
-TEST_CASE("sphFoam given a second SIGINT while it writes leaves only complete time folders", "[faults][signal]")
+TEST_CASE("sphFoam given a second SIGINT while it writes leaves only complete time folders",
+          "[faults][signal]")
 {
     const fs::path straight = setUpFaultCase("twiceStraight"), c = setUpFaultCase("twice");
     REQUIRE(runTool("sphFoam", solverCommandLine(straight, longRun)).exitCode == 0);
@@ -107,8 +114,10 @@ TEST_CASE("sphFoam given a second SIGINT while it writes leaves only complete ti
     INFO("stderr:\n" << s.err);
     CHECK(s.exitCode == 130);
     // Either line: the first signal's (the write finished first) or the second's (it cut the write short).
-    CHECK(std::regex_search(s.err, std::regex("sphFoam: (stopped by SIGINT at time|second stop signal: exiting now)")));
-    for (const std::string& problem : incompleteTimeFolders(c)) FAIL_CHECK(problem);
+    CHECK(std::regex_search(
+        s.err, std::regex("sphFoam: (stopped by SIGINT at time|second stop signal: exiting now)")));
+    for (const std::string& problem : incompleteTimeFolders(c))
+        FAIL_CHECK(problem);
     restartToEnd(c, "", straight);
     CHECK(stagingFolders(c).empty());
     fs::remove_all(straight.parent_path());

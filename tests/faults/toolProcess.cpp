@@ -22,7 +22,8 @@ ToolProcess::ToolProcess(const std::string& tool, const std::vector<std::string>
     std::vector<std::string> words{program};
     words.insert(words.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
-    for (std::string& w : words) argv.push_back(w.data());
+    for (std::string& w : words)
+        argv.push_back(w.data());
     argv.push_back(nullptr);
 
     posix_spawn_file_actions_t actions;
@@ -49,8 +50,10 @@ void ToolProcess::signal(int signal) const
 int ToolProcess::wait()
 {
     while (!reaped_) {
-        if (::waitpid(pid_, &status_, 0) == pid_) reaped_ = true;
-        else if (errno != EINTR) throw std::runtime_error("waitpid failed");
+        if (::waitpid(pid_, &status_, 0) == pid_)
+            reaped_ = true;
+        else if (errno != EINTR)
+            throw std::runtime_error("waitpid failed");
     }
     if (WIFEXITED(status_)) return WEXITSTATUS(status_);
     return WIFSIGNALED(status_) ? 128 + WTERMSIG(status_) : -1;
@@ -63,7 +66,8 @@ bool ToolProcess::finished()
     return reaped_;
 }
 
-bool waitForText(const std::filesystem::path& file, const std::string& text, std::chrono::milliseconds timeout)
+bool waitForText(const std::filesystem::path& file, const std::string& text,
+                 std::chrono::milliseconds timeout)
 {
     const auto end = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < end) {

@@ -4,17 +4,17 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
-#include <vector>
 #include <sys/types.h>
+#include <vector>
 
 namespace sphTest {
 
 class ToolProcess {
-public:
+  public:
     // Starts "<bin>/<tool> arguments..." with stdout to `out` and stderr to `err`.
-    ToolProcess(const std::string& tool, const std::vector<std::string>& arguments, const std::filesystem::path& out,
-                const std::filesystem::path& err);
-    ~ToolProcess();   // kills and reaps a child still running
+    ToolProcess(const std::string& tool, const std::vector<std::string>& arguments,
+                const std::filesystem::path& out, const std::filesystem::path& err);
+    ~ToolProcess(); // kills and reaps a child still running
     ToolProcess(const ToolProcess&) = delete;
     ToolProcess& operator=(const ToolProcess&) = delete;
 
@@ -24,13 +24,14 @@ public:
     // True once the child has ended (reaps it).
     bool finished();
 
-private:
+  private:
     pid_t pid_ = -1;
     int status_ = 0;
     bool reaped_ = false;
 };
 
 // Polls `file` until it contains `text` or `timeout` passes; true when found.
-bool waitForText(const std::filesystem::path& file, const std::string& text, std::chrono::milliseconds timeout);
+bool waitForText(const std::filesystem::path& file, const std::string& text,
+                 std::chrono::milliseconds timeout);
 
 } // namespace sphTest

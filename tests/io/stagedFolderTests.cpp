@@ -14,7 +14,10 @@ using sph::io::test::scratchDir;
 
 namespace {
 
-void writeText(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+void writeText(const fs::path& file, const std::string& text)
+{
+    std::ofstream(file) << text;
+}
 
 std::string readText(const fs::path& file)
 {
@@ -31,7 +34,7 @@ TEST_CASE("stagedFolder: a staged folder is hidden until published", "[io][stage
     const fs::path staging = sph::io::beginStagedFolder(folder);
     CHECK(staging == dir / ".0.05.writing");
     writeText(staging / "particles.h5", "new");
-    CHECK(sph::listTimeFolders(dir).empty());   // the staging name is not a time
+    CHECK(sph::listTimeFolders(dir).empty()); // the staging name is not a time
     sph::io::publishStagedFolder(staging, folder);
     CHECK_FALSE(fs::exists(staging));
     REQUIRE(sph::listTimeFolders(dir).size() == 1);
@@ -69,14 +72,14 @@ TEST_CASE("stagedFolder: recovery removes unfinished folders and puts back an in
 {
     const fs::path dir = scratchDir("stagedRecover");
     fs::create_directory(dir / "0");
-    fs::create_directory(dir / ".0.15.writing");          // killed while filling 0.15
+    fs::create_directory(dir / ".0.15.writing"); // killed while filling 0.15
     writeText(dir / ".0.15.writing" / "particles.vtp", "half");
-    fs::create_directory(dir / ".0.1.old");               // killed between the fallback's two renames
+    fs::create_directory(dir / ".0.1.old"); // killed between the fallback's two renames
     writeText(dir / ".0.1.old" / "particles.h5", "complete old 0.1");
     fs::create_directory(dir / ".0.1.writing");
-    fs::create_directory(dir / "0.05");                   // replaced, not yet removed
+    fs::create_directory(dir / "0.05"); // replaced, not yet removed
     fs::create_directory(dir / ".0.05.old");
-    fs::create_directory(dir / ".hidden");                // not ours: left alone
+    fs::create_directory(dir / ".hidden"); // not ours: left alone
 
     const std::vector<std::string> lines = sph::io::recoverStagedFolders(dir);
     CHECK(lines.size() == 3);
@@ -93,6 +96,6 @@ TEST_CASE("stagedFolder: recovery removes unfinished folders and puts back an in
 TEST_CASE("stagedFolder: an unwritable parent is one error naming the folder", "[io][stagedFolder]")
 {
     const fs::path dir = scratchDir("stagedMissingParent") / "no" / "such";
-    CHECK_THROWS_WITH(sph::io::beginStagedFolder(dir / "0.3"), Catch::Contains("cannot create time folder") &&
-                                                                  Catch::Contains("0.3"));
+    CHECK_THROWS_WITH(sph::io::beginStagedFolder(dir / "0.3"),
+                      Catch::Contains("cannot create time folder") && Catch::Contains("0.3"));
 }
