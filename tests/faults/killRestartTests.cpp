@@ -52,34 +52,52 @@ TEST_CASE(
     std::minstd_rand random(20261213);
     std::uniform_real_distribution<double> startPart(0.3, 1.2),
         runPart(0.0, 2.0 * (runSeconds - startSeconds) / 20.0);
-    int kills = 0, killsDuringWrite = 0;
+    int kills = 0, killsDuringWrite = 0, recoveries = 0;
+    std::vector<std::string> leftOver; // the staging folders the last kill left
+    // A start removes what the kill before it left, one line each, printed before the flushed
+    // "Starting from time" line (a run killed before that line may not have printed them).
+    auto checkStart = [&](const std::string& output, const std::string& latest) {
+        if (output.find("Starting from time") == std::string::npos) return;
+        CHECK(output.find("Starting from time " + latest + " ") != std::string::npos);
+        for (const std::string& folder : leftOver) {
+            CHECK(output.find("sphFoam: removed " + folder + ", an unfinished time folder") !=
+                  std::string::npos);
+            ++recoveries;
+        }
+    };
     for (int attempt = 0; attempt < attempts; ++attempt) {
         const std::string latest = latestTimeName(killed);
         ToolProcess run("sphFoam", solverArguments(killed, frequentWrites),
                         killed.parent_path() / "log.stdout", killed.parent_path() / "log.stderr");
         const double delay = startPart(random) * startSeconds + runPart(random);
         std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-        if (run.finished()) break; // it reached endTime
-        run.signal(SIGKILL);
-        REQUIRE(run.wait() == 128 + SIGKILL);
-        ++kills;
-        killsDuringWrite += stagingFolders(killed).empty() ? 0 : 1;
-        INFO("attempt " << attempt << ", killed after " << delay << " s, started from " << latest);
-        const std::string started = readText(killed.parent_path() / "log.stdout");
-        if (started.find("Starting from time") != std::string::npos)
-            CHECK(started.find("Starting from time " + latest + " ") != std::string::npos);
+        const bool reachedEnd = run.finished();
+        if (!reachedEnd) {
+            run.signal(SIGKILL);
+            REQUIRE(run.wait() == 128 + SIGKILL);
+            ++kills;
+        }
+        INFO("attempt " << attempt << ", after " << delay << " s, started from " << latest);
+        checkStart(readText(killed.parent_path() / "log.stdout"), latest);
+        leftOver = stagingFolders(killed);
+        killsDuringWrite += leftOver.empty() ? 0 : 1;
         for (const std::string& problem : incompleteTimeFolders(killed))
             FAIL_CHECK(problem);
+        if (reachedEnd) break;
     }
+    const std::string latest = latestTimeName(killed);
     const ToolResult last = runTool("sphFoam", solverCommandLine(killed, frequentWrites));
     INFO(last.output);
     REQUIRE(last.exitCode == 0);
+    checkStart(last.output, latest);
     CHECK(stagingFolders(killed).empty());
     CHECK(incompleteTimeFolders(killed).empty());
     // The kills must have hit writes, or this test proves nothing about them.
-    INFO(kills << " kills, " << killsDuringWrite << " during a write");
+    INFO(kills << " kills, " << killsDuringWrite << " during a write, " << recoveries
+               << " unfinished folders reported removed by the next start");
     CHECK(kills >= attempts / 3);
     CHECK(killsDuringWrite >= 1);
+    CHECK(recoveries >= 1);
     // Every folder the interrupted runs wrote is the straight run's, the end state included.
     int compared = 0;
     for (const auto& item : fs::directory_iterator(killed)) {
