@@ -1,6 +1,8 @@
 """Analysis of the validation runs of bench/validation/{hydrostatic,damBreak}.sh.
 
 usage: /usr/bin/python3 bench/validation/analyse.py [hydrostatic] [buchner] [front]   (default: all three)
+       /usr/bin/python3 bench/validation/analyse.py taylorGreen | patch | drop | standingWave   (cases.py;
+       their runs default to bench/validation/runs-cases)
 Environment: VAL_WORK (the runs, default bench/validation/runs), VAL_OUT (PNG folder, default docs/validation).
 
 Reads the cases under $VAL_WORK (default bench/validation/runs), prints markdown tables (the ones
@@ -490,4 +492,8 @@ def front():
 if __name__ == "__main__":
     studies = sys.argv[1:] or ["hydrostatic", "buchner", "front"]
     for s in studies:
+        if s in ("taylorGreen", "patch", "drop", "standingWave"):   # the classic cases: cases.py
+            import cases  # noqa: E402
+            cases.STUDIES[s]()
+            continue
         {"hydrostatic": hydrostatic, "buchner": buchner, "front": front}[s]()
