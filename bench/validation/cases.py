@@ -129,7 +129,7 @@ def taylorGreen():
         axs[0].plot(ts, [e[2] for _, e in h], styles.get(n, "-"), color=COLOURS[model], label="%s %d^2" % (model, n))
         axs[1].plot(ts, [e[0] for _, e in h], styles.get(n, "-"), color=COLOURS[model])
     axs[0].set_xlabel("t U / L"); axs[0].set_ylabel("max |v| / U"); axs[0].legend(fontsize=6)
-    axs[1].set_xlabel("t U / L"); axs[1].set_ylabel("L1 (PySPH)"); axs[1].set_yscale("log")
+    axs[1].set_xlabel("t U / L"); axs[1].set_ylabel("L1 (PySPH)"); axs[1].set_yscale("log"); axs[1].set_ylim(1e-3, 1.5)
     axs[1].axhline(0.015, color="k", lw=0.5, ls="--"); axs[1].text(0.02, 0.016, "PySPH EDAC-TVF 100^2", fontsize=6)
     for model, p in pts.items():
         p = sorted(p)
@@ -195,12 +195,12 @@ def disorder(pos, vol, dx, h):
     sd = tree.sparse_distance_matrix(tree, 2 * h, output_type="coo_matrix")
     gamma = np.bincount(sd.row, weights=wendland2d(sd.data, h) * vol[sd.col], minlength=len(pos))
     gamma += wendland2d(np.zeros(1), h)[0] * vol   # self (distance 0 dropped)
-    # voids: connected sets of grid points (spacing dx/4) with no particle centre within dx, not
+    # voids: connected sets of grid points (spacing dx/3) with no particle centre within dx, not
     # connected to the outside of the fluid's bounding box
     lo, hi = pos.min(axis=0) - 2 * dx, pos.max(axis=0) + 2 * dx
-    s = dx / 4
+    s = dx / 3
     gx, gy = np.meshgrid(np.arange(lo[0], hi[0], s), np.arange(lo[1], hi[1], s))
-    dn = tree.query(np.column_stack([gx.ravel(), gy.ravel()]), k=1)[0].reshape(gx.shape)
+    dn = tree.query(np.column_stack([gx.ravel(), gy.ravel()]), k=1, distance_upper_bound=1.01 * dx)[0].reshape(gx.shape)
     lab, nlab = ndimage.label(dn > dx)
     border = set(np.unique(np.concatenate([lab[0], lab[-1], lab[:, 0], lab[:, -1]])))
     sizes = ndimage.sum(np.ones_like(lab), lab, index=np.arange(1, nlab + 1)) * s * s / dx ** 2
@@ -227,25 +227,32 @@ def patch():
             for t, f in sphCase.time_folders(i["case"]):
                 d = fluid(sphCase.read_particles(f))
                 m = disorder(d["position"], d["mass"] / d["density"], dx, h)
-                m["pmin"] = float(d["pressure"].min())
+                m["pmin"], m["pmax"] = float(d["pressure"].min()), float(d["pressure"].max())
                 hs.append((t, m))
                 snaps[(model, n, t)] = d
             hist[(model, n)] = hs
-            t, m = hs[-1]
-            status = "%.0f" % i["wall"] if i["status"] == "done" else "failed at t = %.3g: %s" % (
-                t, base.not_done(i))
-            rows.append([model, n, i.get("steps", ""), status, "%.2f" % t, "%.3f" % m["nnStd"], "%.2f" % m["nnMin"],
-                         "%.3f" % m["gammaStd"], "%d / %.1f / %.1f" % (m["voids"], m["voidArea"], m["largestVoid"]),
-                         "%.2f" % (m["perimeter"] / 4.0), "%.4f" % m["area"], "%.3f" % hs[0][1]["nnStd"],
-                         "%.3f" % hs[0][1]["gammaStd"]])
+            e = sphCase.latest_dat(i["case"], "energy")
+            end = hs[-1][0]
+            for tw in (3.0, end):
+                k = min(range(len(hs)), key=lambda j: abs(hs[j][0] - tw))
+                t, m = hs[k]
+                ek = np.interp(t, e["time"], e["EK"]) / e["EK"][0]
+                de = (np.interp(t, e["time"], e["Etotal"]) - e["Etotal"][0]) / e["EK"][0]
+                status = "%.0f" % i["wall"] if i["status"] == "done" else "failed: %s" % base.not_done(i)
+                rows.append([model, n, i.get("steps", ""), status, "%.2f" % t, "%.3f" % m["nnStd"], "%.2f" % m["nnMin"],
+                             "%.4f (%d)" % (m["gammaStd"], m["inner"]) if m["inner"] else "no particle >= 2h inside",
+                             "%d / %.1f / %.1f" % (m["voids"], m["voidArea"], m["largestVoid"]),
+                             "%.2f" % (m["perimeter"] / 4.0), "%.3f" % m["area"],
+                             "%.3f / %.3f" % (m["pmin"], m["pmax"]), "%.3f" % ek, "%+.4f" % de])
     print("\n### Rotating square patch, L = 1, omega = 1, inviscid, c0 = 10 omega L\n")
-    print("At the last written time: nearest-neighbour distance std and min (in dx); std of the kernel sum "
+    print("At omega t = 3 and at the end (t = 0: lattice, std d_nn = std Gamma = 0, no voids): nearest-neighbour distance std and min (in dx); std of the kernel sum "
           "Gamma = sum_j W_ij V_j over particles >= 2h inside the C = 0.5 contour; voids = connected regions "
           "(not open to the outside) where no particle centre lies within dx of a point: count / total area / "
-          "largest, in dx^2; perimeter = length of the C = 0.5 contour (holes included) / 4L; area inside it / L^2.\n")
-    print(table(["model", "L/dx", "steps", "wall time [s]", "t", "std d_nn/dx", "min d_nn/dx", "std Gamma (inner)",
-                 "voids: n / area / largest [dx^2]", "perimeter / 4L", "area / L^2", "t=0: std d_nn/dx",
-                 "t=0: std Gamma"], rows))
+          "largest, in dx^2; perimeter = length of the C = 0.5 contour (holes included) / 4L; area inside it / L^2; "
+          "E = EK + EC (inviscid, no gravity: conserved by the exact flow).\n")
+    print(table(["model", "L/dx", "steps", "wall time [s]", "omega t", "std d_nn/dx", "min d_nn/dx",
+                 "std Gamma (inner particles)", "voids: n / area / largest [dx^2]", "perimeter / 4L", "area / L^2",
+                 "p min / max [rho omega^2 L^2]", "EK / EK(0)", "(E - E(0)) / EK(0)"], rows))
     if not hist:
         return
     os.makedirs(OUT, exist_ok=True)
@@ -267,23 +274,27 @@ def patch():
     print("wrote", os.path.relpath(path, ROOT))
     n = res[0]
     times = sorted({t for (m, nn, t) in snaps if nn == n})
-    want = [t for t in times if any(abs(t - w) < 0.26 for w in (math.pi, 2 * math.pi, 4 * math.pi))]
-    want = sorted({min(times, key=lambda x: abs(x - w)) for w in (math.pi, 2 * math.pi, 4 * math.pi)})
+    pick = lambda w: min(times, key=lambda x: abs(x - w))   # noqa: E731
+    panels = [(pick(1.5), None), (pick(3.0), None), (pick(3.0), 1.0), (pick(6.5), None), (times[-1], None)]
     models = [m for m in MODELS if (m, n) in hist]
-    fig, axs = plt.subplots(len(want), len(models), figsize=(3.0 * len(models), 3.0 * len(want)), squeeze=False)
-    for c, model in enumerate(models):
-        for r, t in enumerate(want):
+    fig, axs = plt.subplots(len(models), len(panels), figsize=(3.0 * len(panels), 3.0 * len(models)), squeeze=False)
+    sc = None
+    for r, model in enumerate(models):
+        for c, (t, zoom) in enumerate(panels):
             ax = axs[r][c]
             d = snaps.get((model, n, t))
             if d is None:
-                ax.text(0.5, 0.5, "no data (failed)", transform=ax.transAxes, ha="center")
+                ax.text(0.5, 0.5, "no data (failed earlier)", transform=ax.transAxes, ha="center", fontsize=8)
             else:
-                sc = ax.scatter(d["position"][:, 0], d["position"][:, 1], c=d["pressure"], s=1.5, cmap="viridis",
-                                vmin=-0.15, vmax=0.05, lw=0)
-            ax.set_aspect("equal"); ax.set_xlim(-1.3, 1.3); ax.set_ylim(-1.3, 1.3)
+                sc = ax.scatter(d["position"][:, 0], d["position"][:, 1], c=d["pressure"], s=1.5 if zoom else 0.5,
+                                cmap="viridis", vmin=-0.15, vmax=0.05, lw=0)
+            ext = zoom or max(1.3, max(np.abs(snaps[(m, n, t)]["position"]).max() for m in models
+                                       if (m, n, t) in snaps))
+            ax.set_aspect("equal"); ax.set_xlim(-ext, ext); ax.set_ylim(-ext, ext)
             ax.set_xticks([]); ax.set_yticks([])
-            ax.set_title("%s, omega t = %.2f" % (model, t), fontsize=8)
-    fig.colorbar(sc, ax=axs, shrink=0.6, label="p / (rho omega^2 L^2)")
+            ax.set_title("%s, omega t = %.2f%s" % (model, t, " (core)" if zoom else ""), fontsize=8)
+    if sc is not None:
+        fig.colorbar(sc, ax=axs, shrink=0.6, label="p / (rho omega^2 L^2)")
     path = os.path.join(OUT, "patch_particles.png")
     fig.savefig(path, dpi=90)
     plt.close(fig)
@@ -300,6 +311,22 @@ def ellipse_distance(x, y, a, b, n=4000):
     return np.where(inside, -d, d)
 
 
+def drop_rings(d0, dx):
+    """{id: ring} of the initial lattice: 1 = a 4-neighbour missing, 2 = a 4-neighbour in ring 1."""
+    ij = np.rint((d0["position"] - d0["position"].min(axis=0)) / dx).astype(int)
+    occupied = {tuple(v): int(k) for v, k in zip(ij, d0["id"])}
+    nb = ((1, 0), (-1, 0), (0, 1), (0, -1))
+    ring = {}
+    for (a, b), k in occupied.items():
+        if any((a + p, b + q) not in occupied for p, q in nb):
+            ring[k] = 1
+    for (a, b), k in occupied.items():
+        if k not in ring and any(occupied.get((a + p, b + q)) in ring and ring[occupied[(a + p, b + q)]] == 1
+                                 for p, q in nb):
+            ring[k] = 2
+    return ring
+
+
 def drop():
     res = resolutions("drop", [40])
     names, ref = sphCase.read_reference(os.path.join(REF, "elliptic_drop_semi_axes.csv"))
@@ -309,7 +336,7 @@ def drop():
         for model in MODELS:
             i = info("drop", model, n)
             if i["status"] != "done":
-                rows.append([model, n, "", "", base.not_done(i)] + [""] * 7)
+                rows.append([model, n, "", "", base.not_done(i)] + [""] * 8)
                 continue
             dx = i["dx"]
             cur = []
@@ -325,40 +352,51 @@ def drop():
             am0, bm0 = cur[0][1], cur[0][2]
             rows.append([model, n, i["fluid"], i["steps"], "%.1f" % i["wall"], "%.3f" % tau,
                          "%.4f (%+.2f %%)" % (bm, 100 * (bm / bref - 1)), "%.4f (%+.2f %%)" % (am, 100 * (am / aref - 1)),
-                         "%.4f (%+.2f %%)" % (be, 100 * (be / bref - 1)),
+                         "%.4f (%+.2f %%)" % (be, 100 * (be / bref - 1)), "%.4f (%+.2f %%)" % (ae, 100 * (ae / aref - 1)),
                          "%+.2f %%" % (100 * (np.abs(d["position"][:, 1]).max() / bref - 1)),
                          "%.4f" % (am * bm), "%.3g" % (np.abs(d["pressure"]).max())])
-            # free-surface check: the fitted ellipse (moments) and the distance to it
-            dist = ellipse_distance(d["position"][:, 0], d["position"][:, 1], am, bm) / dx
-            shell, deep = dist > -1.0, dist < -2.0
+            # free-surface check. The flow is affine, so the lattice deforms with it and the outer
+            # shell of the initial lattice circle stays the outer shell (ring 1: a particle with one of
+            # its four lattice neighbours missing at t = 0; ring 2: the next one in).
+            ring = drop_rings(cur[0][5], dx)
+            ids = d["id"]
+            depth = ellipse_distance(d["position"][:, 0], d["position"][:, 1], am, bm) / dx   # < 0 inside
+            r = np.array([ring.get(int(k), 3) for k in ids])
             for src, path in (("solver", os.path.join(f, "particles.h5")),
                               ("freeSurfaceExtract", os.path.join(i["case"], "fse", os.path.basename(f), "particles.h5"))):
                 if not os.path.isfile(path):
-                    srows.append([model, n, src, "no file"] + [""] * 4)
+                    srows.append([model, n, src, "no file"] + [""] * 6)
                     continue
                 dd = sphCase.read_particles(os.path.dirname(path))
                 if "freeSurface" not in dd:
-                    srows.append([model, n, src, "no freeSurface field (the model does not detect it)"] + [""] * 4)
+                    srows.append([model, n, src, "no freeSurface field (the model does not detect it)"] + [""] * 6)
                     continue
-                fs = fluid(dd)["freeSurface"].astype(bool)
-                srows.append([model, n, src, int(fs.sum()), int(shell.sum()),
-                              "%d (%.1f %%)" % ((shell & ~fs).sum(), 100 * (shell & ~fs).sum() / max(1, shell.sum())),
-                              "%d" % (fs & deep).sum(),
-                              "%d of %d" % ((fs & ~shell & ~deep).sum(), (~shell & ~deep).sum())])
+                fd = fluid(dd)
+                order_ = np.argsort(fd["id"])
+                fs = fd["freeSurface"][order_][np.searchsorted(fd["id"][order_], ids)].astype(bool)
+                srows.append([model, n, src, int(fs.sum()), int((r == 1).sum()),
+                              "%d (%.1f %%)" % ((r == 1).sum() - (fs & (r == 1)).sum(),
+                                                100 * (1 - (fs & (r == 1)).sum() / max(1, (r == 1).sum()))),
+                              "%d" % (fs & (r == 2)).sum(), "%d" % (fs & (r >= 3)).sum(),
+                              "%.2f" % -depth[fs].min() if fs.any() else "", "%d" % (~fs & (depth > -0.5)).sum()])
+
     print("\n### Elliptic drop, R = 1, A0 = 100, c0 = 1400, tau = A0 t = 0.76 (exact b/R = %.4f, a/R = %.4f)\n"
           % (bref, aref))
     print("Moments: a = 2 sqrt(<x^2>), b = 2 sqrt(<y^2>) (volume-weighted; exact for a uniform ellipse); extent: "
-          "max |y| + dx/2; 'centre' = max |y| of the particle centres (no dx/2).\n")
+          "max |y| + dx/2 and max |x| + dx/2; 'centre' = max |y| of the particle centres (no dx/2).\n")
     print(table(["model", "R/dx", "particles", "steps", "wall time [s]", "tau", "b/R moments (err)",
-                 "a/R moments (err)", "b/R extent (err)", "b centre err", "a b (area/pi)", "max abs(p) [Pa]"], rows))
+                 "a/R moments (err)", "b/R extent (err)", "a/R extent (err)", "b centre err", "a b (area/pi)", "max abs(p) [Pa]"], rows))
     print("\nPeer (reference README): PySPH WCSPH, Gaussian kernel h = 1.3 dx, dx = 0.025, 5 025 particles, 15 s "
           "(2 threads): semi-major axis -1.03 %.")
-    print("\nFree-surface particles at tau = 0.76 against the distance d to the fitted ellipse (moments): "
-          "shell = d > -1 dx (the outer row of centres, at -dx/2 on a lattice); deep = d < -2 dx. "
+    print("\nFree-surface particles at tau = 0.76 against the outer shell of the initial lattice circle, followed "
+          "by id (the flow is affine: ring 1 = a particle with one of its 4 lattice neighbours missing at t = 0, "
+          "ring 2 = the next ring in, deeper = the rest; with shifting the particles move relative to the "
+          "material and the rings are only approximate), and the distance to the moments ellipse. "
           "'solver' = the flags the solver wrote (last RK stage), 'freeSurfaceExtract' = detection at the stored "
           "positions.\n")
-    print(table(["model", "R/dx", "source", "flagged", "shell particles", "shell missed", "flagged deep (false)",
-                 "flagged in -2..-1 dx"], srows))
+    print(table(["model", "R/dx", "source", "flagged", "outer shell (ring 1)", "ring 1 not flagged (missed)",
+                 "flagged in ring 2", "flagged deeper (false)",
+                 "deepest flagged [dx inside the moments ellipse]", "not flagged, < 0.5 dx inside"], srows))
     if not curves:
         return
     os.makedirs(OUT, exist_ok=True)
@@ -368,7 +406,7 @@ def drop():
     for (model, n), cur in sorted(curves.items()):
         axs[0].plot([c[0] for c in cur], [c[2] for c in cur], "o-", ms=3, color=COLOURS[model], label=model)
         axs[0].plot([c[0] for c in cur], [c[1] for c in cur], "s--", ms=3, color=COLOURS[model])
-    axs[0].set_xlim(0, 0.8); axs[0].set_xlabel("tau = A0 t"); axs[0].set_ylabel("semi-axes / R (moments)")
+    axs[0].set_xlim(0, 0.8); axs[0].set_ylim(0.4, 2.1); axs[0].set_xlabel("tau = A0 t"); axs[0].set_ylabel("semi-axes / R (moments)")
     axs[0].legend(fontsize=7); axs[0].grid(True, lw=0.3)
     model = "deltaStarSPH" if ("deltaStarSPH", res[0]) in curves else sorted(curves)[0][0]
     cur = curves[(model, res[0])]
@@ -400,37 +438,41 @@ def standingWave():
         for model in MODELS:
             i = info("standingWave", model, n)
             if i["status"] != "done":
-                rows.append([model, n, "", "", base.not_done(i)] + [""] * 6)
+                rows.append([model, n, "", "", base.not_done(i)] + [""] * 9)
                 continue
             e = sphCase.latest_dat(i["case"], "energy")
             t, EK = e["time"], e["EK"]
-            Ew = EK[0] + (e["Etotal"] - e["Etotal"][0])        # wave energy: EK(0) + change of the total
-            fit = np.polyfit(t, np.log(Ew), 1)
-            # kinetic-energy peaks (the t = 0 peak and the local maxima after it)
+            # kinetic-energy peaks: the t = 0 value and the local maxima after it (every T/2)
             pk = [0] + [j for j in range(1, len(EK) - 1) if EK[j] >= EK[j - 1] and EK[j] > EK[j + 1]
-                        and EK[j] > 0.2 * EK[0]]
-            pfit = np.polyfit(t[pk], np.log(EK[pk]), 1) if len(pk) >= 3 else [float("nan")]
+                        and EK[j] > 0.1 * EK[0]]
+            fit_all = np.polyfit(t[pk], np.log(EK[pk]), 1) if len(pk) >= 3 else [float("nan")]
+            fit_later = np.polyfit(t[pk[1:]], np.log(EK[pk[1:]]), 1) if len(pk) >= 3 else [float("nan")]
             period = 2 * np.mean(np.diff(t[pk])) if len(pk) >= 2 else float("nan")
-            curves[(model, n)] = (t, EK / EK[0], Ew / EK[0])
+            curves[(model, n)] = (t, EK / EK[0])
+            # the model's own viscous dissipation against the theory's on the measured EK
+            # (linear wave: dE/dt = -4 nu k^2 E with E = 2 <EK>)
+            qv = e["QV"][-1] / (-8 * nu * k ** 2 * np.trapz(EK, t))
             rows.append([model, n, "%d + %d" % (i["fluid"], i["walls"]), i["steps"], "%.0f" % i["wall"],
-                         "%.4f" % -pfit[0], "%.4f" % (-pfit[0] - visc), "%.4f" % -fit[0], "%.4f" % (-fit[0] - visc),
-                         "%.3f (%d peaks)" % (period / (2 * math.pi / omega), len(pk)),
-                         "%.3f" % (Ew[-1] / EK[0])])
+                         "%.2f" % t[-1], "%.4f" % -fit_all[0], "%+.4f" % (-fit_all[0] - visc), "%.4f" % -fit_later[0],
+                         "%+.4f" % (-fit_later[0] - visc), "%.3f (%d peaks)" % (period / (2 * math.pi / omega), len(pk)),
+                         "%.3f" % (EK[pk[-1]] / EK[0]), "%.3f" % qv, "%.2f" % (e["QN"][-1] / e["QV"][-1])])
     print("\n### Standing wave, lambda 2, H 1, g 1, eps 0.1, Re 250, c0 = 10 sqrt(gH), t <= 10\n")
     print("Viscous energy decay rate 4 nu k^2 = %.4f 1/s; T = 2 pi / omega = %.3f s. Rates [1/s] are "
-          "least-squares fits of ln E against t: 'EK peaks' over the local maxima of EK (every T/2), "
-          "'wave energy' over E_w = EK(0) + Etotal(t) - Etotal(0) (every 0.01 s). "
-          "Numerical = fitted - viscous.\n" % (visc, 2 * math.pi / omega))
-    print(table(["model", "H/dx", "particles (fluid + wall)", "steps", "wall time [s]", "rate, EK peaks",
-                 "numerical (EK peaks)", "rate, wave energy", "numerical (wave energy)", "period / T_linear",
-                 "E_w(10) / E_w(0)"], rows))
+          "least-squares fits of ln EK over the kinetic-energy peaks (every T/2, EK sampled every 0.01 s): "
+          "'all' includes EK(0), 'after t = 0' starts at the first peak after it. Numerical = fitted - viscous "
+          "(negative: the model dissipates less than the viscous theory). QV, QN: the energy function object's "
+          "viscous and numerical dissipation at the end (QN includes the settling of the column, not only the wave).\n"
+          % (visc, 2 * math.pi / omega))
+    print(table(["model", "H/dx", "particles (fluid + wall)", "steps", "wall time [s]", "end time", "rate, all peaks",
+                 "numerical (all)", "rate, peaks after t = 0", "numerical (after t = 0)", "period / T_linear",
+                 "last peak EK / EK(0)", "QV / (-8 nu k^2 int EK dt)", "QN / QV"], rows))
     if not curves:
         return
     os.makedirs(OUT, exist_ok=True)
     fig, ax = plt.subplots(figsize=(7, 4))
     tt = np.linspace(0, 10, 200)
     ax.plot(tt, np.exp(-visc * tt), "k-", lw=2, alpha=0.3, label="exp(-4 nu k^2 t)")
-    for (model, n), (t, ek, ew) in sorted(curves.items()):
+    for (model, n), (t, ek) in sorted(curves.items()):
         ls = "-" if n == res[-1] else ":"
         ax.plot(t, ek, ls, color=COLOURS[model], lw=0.8, label="%s H/dx=%d" % (model, n))
     ax.set_yscale("log"); ax.set_ylim(1e-3, 1.5); ax.set_xlabel("t [s]"); ax.set_ylabel("EK / EK(0)")
