@@ -331,12 +331,13 @@ def drop():
     res = resolutions("drop", [40])
     names, ref = sphCase.read_reference(os.path.join(REF, "elliptic_drop_semi_axes.csv"))
     aref, bref = np.interp(0.76, ref[:, 0], ref[:, 1]), np.interp(0.76, ref[:, 0], ref[:, 2])
+    pref = np.interp(0.76, ref[:, 0], ref[:, 4]) * 1.0 * 100.0 ** 2   # centre pressure, rho0 = 1, A0 = 100, R = 1
     rows, srows, curves = [], [], {}
     for n in res:
         for model in MODELS:
             i = info("drop", model, n)
             if i["status"] != "done":
-                rows.append([model, n, "", "", base.not_done(i)] + [""] * 8)
+                rows.append([model, n, "", "", base.not_done(i)] + [""] * 10)
                 continue
             dx = i["dx"]
             cur = []
@@ -354,7 +355,10 @@ def drop():
                          "%.4f (%+.2f %%)" % (bm, 100 * (bm / bref - 1)), "%.4f (%+.2f %%)" % (am, 100 * (am / aref - 1)),
                          "%.4f (%+.2f %%)" % (be, 100 * (be / bref - 1)), "%.4f (%+.2f %%)" % (ae, 100 * (ae / aref - 1)),
                          "%+.2f %%" % (100 * (np.abs(d["position"][:, 1]).max() / bref - 1)),
-                         "%.4f" % (am * bm), "%.3g" % (np.abs(d["pressure"]).max())])
+                         "%.4f" % (am * bm), "%.3g" % (np.abs(d["pressure"]).max()),
+                         "%.3f" % (np.mean(d["pressure"][np.hypot(x / aref, y / bref) < 0.1]) / pref),
+                         "%.3f" % (math.sqrt(np.mean((d["pressure"] - pref * np.maximum(
+                             0.0, 1 - (x / aref) ** 2 - (y / bref) ** 2)) ** 2)) / pref)])
             # free-surface check. The flow is affine, so the lattice deforms with it and the outer
             # shell of the initial lattice circle stays the outer shell (ring 1: a particle with one of
             # its four lattice neighbours missing at t = 0; ring 2: the next one in).
@@ -383,9 +387,12 @@ def drop():
     print("\n### Elliptic drop, R = 1, A0 = 100, c0 = 1400, tau = A0 t = 0.76 (exact b/R = %.4f, a/R = %.4f)\n"
           % (bref, aref))
     print("Moments: a = 2 sqrt(<x^2>), b = 2 sqrt(<y^2>) (volume-weighted; exact for a uniform ellipse); extent: "
-          "max |y| + dx/2 and max |x| + dx/2; 'centre' = max |y| of the particle centres (no dx/2).\n")
+          "max |y| + dx/2 and max |x| + dx/2; 'centre' = max |y| of the particle centres (no dx/2). Exact pressure "
+          "p = p_c (1 - x^2/a^2 - y^2/b^2), p_c = %.0f Pa at tau = 0.76; 'p centre' = mean over the particles "
+          "with (x/a)^2 + (y/b)^2 < 0.01.\n" % pref)
     print(table(["model", "R/dx", "particles", "steps", "wall time [s]", "tau", "b/R moments (err)",
-                 "a/R moments (err)", "b/R extent (err)", "a/R extent (err)", "b centre err", "a b (area/pi)", "max abs(p) [Pa]"], rows))
+                 "a/R moments (err)", "b/R extent (err)", "a/R extent (err)", "b centre err", "a b (area/pi)", "max abs(p) [Pa]",
+                 "p centre / exact", "RMS (p - p_exact) / p_c"], rows))
     print("\nPeer (reference README): PySPH WCSPH, Gaussian kernel h = 1.3 dx, dx = 0.025, 5 025 particles, 15 s "
           "(2 threads): semi-major axis -1.03 %.")
     print("\nFree-surface particles at tau = 0.76 against the outer shell of the initial lattice circle, followed "
@@ -400,7 +407,15 @@ def drop():
     if not curves:
         return
     os.makedirs(OUT, exist_ok=True)
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4))
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4), gridspec_kw={"width_ratios": [3, 1.2, 3]})
+    # compressible energy against the exact field's, EC = pi a b p_c^2 / (6 rho c0^2) (ab = R^2 = 1)
+    for (model, n) in sorted(curves):
+        e = sphCase.latest_dat(os.path.join(WORK, "drop", "%s-N%d" % (model, n)), "energy")
+        pc = np.interp(100 * e["time"], ref[:, 0], ref[:, 4]) * 1e4
+        axs[2].plot(100 * e["time"], e["EC"] / (math.pi * pc ** 2 / (6 * 1400.0 ** 2)), "-", color=COLOURS[model],
+                    label=model)
+    axs[2].axhline(1, color="k", lw=0.5); axs[2].set_yscale("log"); axs[2].set_xlabel("tau = A0 t")
+    axs[2].set_ylabel("EC / EC of the exact pressure field"); axs[2].legend(fontsize=7); axs[2].grid(True, lw=0.3)
     axs[0].plot(ref[:, 0], ref[:, 2], "k-", lw=2, alpha=0.3, label="exact b/R")
     axs[0].plot(ref[:, 0], ref[:, 1], "k--", lw=2, alpha=0.3, label="exact a/R")
     for (model, n), cur in sorted(curves.items()):

@@ -7,7 +7,9 @@
 #   bench/validation/drop.sh [R/dx ...]                 (default: 40)
 #   then: /usr/bin/python3 bench/validation/analyse.py drop
 #
-# Environment as common.sh; MODELS defaults to all five. Cases: $VAL_WORK/drop/<model>-N<R/dx>.
+# Environment as common.sh; MODELS defaults to all five; SOLVER_SET adds sphFoam -set arguments
+# (e.g. SOLVER_SET="-set deltaStarSPH.pressureGradient=conservative" with its own VAL_WORK).
+# Cases: $VAL_WORK/drop/<model>-N<R/dx>.
 MODELS=${MODELS:-"standardSPH deltaSPH riemannSPH rhodSPH deltaStarSPH"}
 . "$(dirname "$0")/common.sh"
 resolutions=${*:-"40"}
@@ -17,7 +19,7 @@ for N in $resolutions; do
         c="$VAL_WORK/drop/$model-N$N"
         prepareCase "$c" "$SPH_ROOT/tutorials/ellipticDrop2D"
         dx=$(awk -v N="$N" 'BEGIN { printf "%.10g", 1 / N }')
-        runCase "$c" "-set dx=$dx" "-set model=$model"
+        runCase "$c" "-set dx=$dx" "-set model=$model ${SOLVER_SET:-}"
         if caseDone "$c" && [ ! -f "$c/fse/log.freeSurfaceExtract" ]; then
             last=$(ls -d "$c"/0.0076 2>/dev/null || true)
             [ -n "$last" ] || { echo "  no 0.0076 folder in $c" >&2; continue; }
