@@ -453,7 +453,7 @@ def standingWave():
         for model in MODELS:
             i = info("standingWave", model, n)
             if i["status"] != "done":
-                rows.append([model, n, "", "", base.not_done(i)] + [""] * 9)
+                rows.append([model, n, "", "", base.not_done(i)] + [""] * 10)
                 continue
             e = sphCase.latest_dat(i["case"], "energy")
             t, EK = e["time"], e["EK"]
@@ -470,17 +470,21 @@ def standingWave():
             rows.append([model, n, "%d + %d" % (i["fluid"], i["walls"]), i["steps"], "%.0f" % i["wall"],
                          "%.2f" % t[-1], "%.4f" % -fit_all[0], "%+.4f" % (-fit_all[0] - visc), "%.4f" % -fit_later[0],
                          "%+.4f" % (-fit_later[0] - visc), "%.3f (%d peaks)" % (period / (2 * math.pi / omega), len(pk)),
-                         "%.3f" % (EK[pk[-1]] / EK[0]), "%.3f" % qv, "%.2f" % (e["QN"][-1] / e["QV"][-1])])
+                         "%.3f" % (EK[pk[-1]] / EK[0]), "%.3f" % qv, "%+.4f" % (-fit_all[0] - qv * visc),
+                         "%.2f" % (e["QN"][-1] / e["QV"][-1])])
     print("\n### Standing wave, lambda 2, H 1, g 1, eps 0.1, Re 250, c0 = 10 sqrt(gH), t <= 10\n")
     print("Viscous energy decay rate 4 nu k^2 = %.4f 1/s; T = 2 pi / omega = %.3f s. Rates [1/s] are "
           "least-squares fits of ln EK over the kinetic-energy peaks (every T/2, EK sampled every 0.01 s): "
           "'all' includes EK(0), 'after t = 0' starts at the first peak after it. Numerical = fitted - viscous "
           "(negative: the model dissipates less than the viscous theory). QV, QN: the energy function object's "
-          "viscous and numerical dissipation at the end (QN includes the settling of the column, not only the wave).\n"
+          "viscous and numerical dissipation at the end (QN includes the settling of the column, not only the wave). "
+          "'Net of the model's viscous term' = rate (all peaks) - (QV ratio) x 4 nu k^2: what the wave loses beyond "
+          "what the model's own viscous force takes.\n"
           % (visc, 2 * math.pi / omega))
     print(table(["model", "H/dx", "particles (fluid + wall)", "steps", "wall time [s]", "end time", "rate, all peaks",
                  "numerical (all)", "rate, peaks after t = 0", "numerical (after t = 0)", "period / T_linear",
-                 "last peak EK / EK(0)", "QV / (-8 nu k^2 int EK dt)", "QN / QV"], rows))
+                 "last peak EK / EK(0)", "QV / (-8 nu k^2 int EK dt)", "numerical, net of the model's viscous term",
+                 "QN / QV"], rows))
     if not curves:
         return
     os.makedirs(OUT, exist_ok=True)
