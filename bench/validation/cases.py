@@ -26,7 +26,7 @@ sphCase = base.sphCase
 ROOT = base.ROOT
 WORK = os.environ.get("VAL_WORK", os.path.join(HERE, "runs-cases"))
 OUT = os.environ.get("VAL_OUT", os.path.join(ROOT, "docs", "validation"))
-REF = "/work/shared/reference" if os.path.isdir("/work/shared/reference") else os.path.join(ROOT, "etc", "reference")
+REF = os.path.join(ROOT, "etc", "reference")   # copies of shared/reference
 MODELS = ["standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"]
 COLOURS = {"standardSPH": "tab:red", "deltaSPH": "tab:blue", "riemannSPH": "tab:green", "rhodSPH": "tab:purple",
            "deltaStarSPH": "tab:orange"}
