@@ -50,6 +50,10 @@ stabilityCase() {
     for model in $MODELS; do
         local c="$VAL_WORK/$name/$model"
         prepareCase "$c" "$tutorials/$template"
+        # EDIT: a sed script for the copied system/caseSetupDict (what -set cannot say in one word)
+        if [ -n "${EDIT:-}" ] && ! caseDone "$c"; then
+            sed -i "$EDIT" "$c/system/caseSetupDict"
+        fi
         withMonitors "$c"
         info "$c" "case=$name" "model=$model" "$@"
         runCase "$c" "$setupArgs" "-set model=$model $solverArgs"
@@ -73,12 +77,14 @@ for name in $CASES; do
     damBreakStiff)
         stabilityCase "$name" damBreak2D "-set dx=0.012 -set c0=160" "$les -set c0=160 -set endTime=1.4 -set writeInterval=0.1" \
             $damRef dx=0.012 ;;
-    rotatingPatch)   # omega = 1: five turns in 10 pi s
+    rotatingPatch)   # omega = 1: five turns in 10 pi s; the arms reach far: a larger domain (it only bounds)
+        EDIT='s/^domain .*/domain { min (-40 -40); max (40 40); }/' \
         stabilityCase "$name" rotatingPatch2D "-set dx=0.025" "-set endTime=31.4 -set writeInterval=1.57" \
             pref=0.147 Eref=0.0833 H=1 dx=0.025 ;;
-    ellipticDropA0x3)   # A0 = 300: velocities and pressure x3 and x9; to tau = A0 t = 1.5
-        stabilityCase "$name" ellipticDrop2D "-set dx=0.025 -set regions.drop.velocity=(\"-300*x\" \"300*y\") -set regions.drop.pressure=\"0.5*rho0*300^2*(1-x^2-y^2)\"" \
-            "-set endTime=0.005 -set writeInterval=0.00025" pref=45000 Eref=7069 H=1 dx=0.025 ;;
+    ellipticDropA0x3)   # A0 = 300 (velocities x3, pressure x9), to tau = A0 t = 1.5; E_ref = EK(0) = A0^2 pi/4
+        EDIT='s/"-100\*x" "100\*y"/"-300*x" "300*y"/; s/1e4\*/9e4*/' \
+        stabilityCase "$name" ellipticDrop2D "-set dx=0.025" "-set endTime=0.005 -set writeInterval=0.00025" \
+            pref=45000 Eref=70686 H=1 dx=0.025 ;;
     heave2g)
         stabilityCase "$name" heaveSloshing2D "-set dx=0.004" "-set heave.amplitude=0.114 -set endTime=0.768 -set writeInterval=0.0384" \
             pref=490.5 Eref=54.36 H=0.05 dx=0.004 ;;
