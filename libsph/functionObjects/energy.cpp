@@ -143,7 +143,8 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
                           (partNames.empty() ? std::string(" none") : partNames) +
                           " ), PN_wall = work of the wall particles' pressure in the centred terms, "
                           "PN_shift = -sum m g.du (particles moving with u + du), "
-                          "PN_guard = kinetic energy removed by the wall guard (per step, over dt)",
+                          "PN_guard = minus the energy the wall guard removed (kinetic energy of the wall-normal velocity "
+                          "minus the EP its mirrored positions added; per step, over dt)",
                       "QNresidual = Etotal - Etotal(start) - WNF - QV (the same Q_N as the residual of the balance)"});
 }
 

@@ -218,9 +218,14 @@ template <int D> void FluidSolver<D>::guardWalls()
             const double lo = setup_.guardLo[a], hi = setup_.guardHi[a];
             const double sign = r[a] < lo ? -1.0 : r[a] > hi ? 1.0 : 0.0;   // outward normal
             if (sign == 0.0 || !std::isfinite(r[a])) continue;
+            const double before = r[a];
             r[a] = sign < 0.0 ? 2.0 * lo - r[a] : 2.0 * hi - r[a];
+            // EP = -sum m g.r of the energy budget changes with the mirrored position (a jump
+            // along g: the floor and the ceiling); the work of -a_tank along the jump is not
+            // counted: W_NF integrates the velocities, which the jump does not have.
+            guardPotential_ -= set_.mass[i] * setup_.fluid.g[a] * (r[a] - before);
             if (sign * u[a] > 0.0) {
-                guardEnergy_ += 0.5 * set_.mass[i] * u[a] * u[a];
+                guardKinetic_ += 0.5 * set_.mass[i] * u[a] * u[a];
                 u[a] = 0.0;
             }
             ++guardCorrections_;
@@ -279,7 +284,7 @@ template <int D> SolverView<D> FluidSolver<D>::view() const
     v.kernel = &kernel_;
     v.fluid = &setup_.fluid;
     v.frameAcceleration = frameAcceleration(time_);
-    v.guardEnergy = guardEnergy_;
+    v.guardEnergy = guardEnergy();
     v.h = setup_.h;
     v.dx = setup_.dx;
     v.model = model_.get();

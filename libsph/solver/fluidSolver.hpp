@@ -67,9 +67,14 @@ public:
     // The force along up on the fluid from the walls and gravity at the latest RK stage (what a
     // coupled tank motion reacts to); stored with an sdof state for restarts.
     [[nodiscard]] double fluidForce() const { return fluidForce_; }
-    // Wall-guard corrections so far in this run, and the kinetic energy they removed [J].
+    // Wall-guard corrections so far in this run; the kinetic energy their removed wall-normal
+    // velocities took out and the potential energy EP = -sum m g.r their mirrored positions put in
+    // [J]. guardEnergy() = kinetic - potential: the decrease of EK + EP (+ EC, unchanged: the
+    // density is kept) across the corrections, all the energy the guard takes out of the balance.
     [[nodiscard]] std::int64_t guardCorrections() const { return guardCorrections_; }
-    [[nodiscard]] double guardEnergy() const { return guardEnergy_; }
+    [[nodiscard]] double guardKineticEnergy() const { return guardKinetic_; }
+    [[nodiscard]] double guardPotentialEnergy() const { return guardPotential_; }
+    [[nodiscard]] double guardEnergy() const { return guardKinetic_ - guardPotential_; }
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
     // Registers an observer of every RK stage (not owned; must outlive the solver's steps).
@@ -83,7 +88,7 @@ private:
     void notifyObservers(int stage, double t, double weight) const;
     Vec<D> frameAcceleration(double t) const;   // of the accepted state
     std::int64_t guardCorrections_ = 0;
-    double guardEnergy_ = 0.0;
+    double guardKinetic_ = 0.0, guardPotential_ = 0.0;
     double fluidForce_ = 0.0;   // sum m (du/dt + a_tank) . up of the latest stage (TankMotion::stage)
     Vec<D> stageTankAcceleration_ = Vec<D>::Zero();   // a_tank of the latest evaluated stage
 

@@ -24,7 +24,9 @@ template <int D> struct SolverView {
     double h = 0.0;
     double dx = 0.0;
     const ModelBase<D>* model = nullptr;     // the model's terms (the energy budget lists its parts)
-    double guardEnergy = 0.0;   // kinetic energy the wall guard removed since the run started [J]
+    // Energy the wall guard removed since the run started [J]: the kinetic energy of the removed
+    // wall-normal velocities minus the potential energy (-m g.r) the mirrored positions added.
+    double guardEnergy = 0.0;
 };
 
 } // namespace sph

@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <cstdio>
@@ -134,4 +135,71 @@ TEST_CASE("energy closure: standardSPH, the residual is the time-integration err
     const Closure fine = run("model standardSPH;", 0.05, 0.25);
     CHECK(coarse.explicitQN == Approx(coarse.wall).epsilon(1e-12));
     CHECK(fine.mismatch() < 0.25 * coarse.mismatch());
+}
+
+TEST_CASE("energy closure: the wall guard's corrections are booked in full (kinetic and potential energy)",
+          "[energy][closure][walls]")
+{
+    // Three fluid particles far apart (no neighbour within 2h: each flies under g - a_tank alone,
+    // which RK4 integrates to O(dt^5)), thrown at the floor, the ceiling and a side of a heaving
+    // tank without wall particles, the guard planes dx/2 beyond the faces. Every guard correction
+    // mirrors a particle back (EP = -sum m g.r changes with the height) and removes its velocity
+    // into the wall (EK changes); Q_N explicit (= Q_N_guard here: no numerical term acts) must
+    // equal the residual Etotal - Etotal(0) - W_NF - Q_V. W_NF = int -sum m a_tank.u dt sees the
+    // velocities only, so the jump's work against -a_tank is in neither side.
+    const auto fluid = sph::readFluidProperties<2>(sph::parseDictionary(physicalText, "constant/physicalProperties"));
+    const double dx = 0.005, rho = fluid.rho0, m = rho * dx * dx;
+    sph::ParticleSet<2> particles;
+    particles.add(Vec<2>(0.03, 0.01), Vec<2>(0.5, -4.0), rho, 0.0, m, sph::Kind::fluid);    // to the floor
+    particles.add(Vec<2>(0.07, 0.09), Vec<2>(-0.3, 4.0), rho, 0.0, m, sph::Kind::fluid);    // to the ceiling
+    particles.add(Vec<2>(0.01, 0.05), Vec<2>(-4.0, 0.2), rho, 0.0, m, sph::Kind::fluid);    // to the left side
+    sph::SolverSetup<2> s;
+    s.fluid = fluid;
+    s.dx = dx;
+    s.h = 2.0 * dx;
+    s.cfl = 1.0;
+    s.boxLo = Vec<2>(-0.05, -0.05);
+    s.boxHi = Vec<2>(0.15, 0.15);
+    s.wallGuard = true;
+    s.guardLo = Vec<2>(-0.5 * dx, -0.5 * dx);
+    s.guardHi = Vec<2>(0.1 + 0.5 * dx, 0.1 + 0.5 * dx);
+    const sph::HeaveMotion heave = sph::heaveMotion(
+        sph::readMotionSettings(sph::parseDictionary("type heave; heave { amplitude 0.057; frequency 6.51; decay 0.78; }",
+                                                     "constant/motionProperties")));
+    s.tank = std::make_shared<sph::PrescribedMotion<sph::HeaveMotion>>(heave);
+    s.up = Vec<2>(0.0, 1.0);
+    auto model = sph::makeModel<2>(sph::parseDictionary("model standardSPH;", "system/sphSchemes"), fluid,
+                                   sph::ModelContext{s.h, s.dx});
+    sph::FluidSolver<2> solver(std::move(particles), s, std::move(model), 0.0, 0);
+
+    std::random_device rd;
+    const fs::path root = fs::temp_directory_path() / ("sphFoam-guard-closure-" + std::to_string(rd()));
+    sph::Energy<2> energy("energy", sph::parseDictionary("type energy;", "system/controlDict"), sph::CaseDirectory(root),
+                          0.0);
+    solver.addStageObserver(&energy);
+    energy.execute(solver.view());
+    const sph::EnergyTerms e0 = sph::energyTerms(solver.view());
+    // The largest change of EP one correction can make: 2 x (one step's travel) x m |g|.
+    double jumpScale = 0.0;
+    while (solver.time() < 0.03) {
+        const double dt = solver.advance(1.0);
+        jumpScale = std::max(jumpScale, 2.0 * 10.0 * dt * m * fluid.g.norm());
+        solver.refreshDerivedFields();
+        energy.execute(solver.view());
+    }
+    const sph::EnergyTerms e1 = sph::energyTerms(solver.view());
+    const sph::EnergyIntegrals& q = energy.integrals();
+    const double residual =
+        (e1.kinetic + e1.potential + e1.elastic) - (e0.kinetic + e0.potential + e0.elastic) - q.nonInertial - q.viscous;
+    const double explicitQN = q.wall + q.shift - solver.guardEnergy();
+    fs::remove_all(root);
+    std::printf("guard closure: %lld corrections, guard energy %.6g J (potential added %.6g J), WNF %.6g J, QN %.9g QNresidual %.9g J\n",
+                static_cast<long long>(solver.guardCorrections()), solver.guardEnergy(), solver.guardPotentialEnergy(), q.nonInertial, explicitQN,
+                residual);
+    REQUIRE(solver.guardCorrections() >= 3);
+    CHECK(q.wall == 0.0);   // no neighbours: no pressure work
+    // Without the potential energy of the mirror the two differ by sum m g.dr of the corrections,
+    // of the order of jumpScale per correction.
+    CHECK(std::abs(explicitQN - residual) < 1e-6 * (std::abs(q.nonInertial) + std::abs(solver.guardEnergy())));
+    CHECK(std::abs(explicitQN - residual) < 1e-3 * jumpScale);
 }
