@@ -3,6 +3,7 @@
 # dissipation of each model; Fig. 4: total slosh dissipation, 2D against 3D with DIM3=1).
 #   bench/sloshing/runModels.sh                 # N = 12.5, all five models, 25 periods
 #   N=25 ENDTIME=1.54 MODELS="deltaSPH deltaStarSPH" bench/sloshing/runModels.sh
+#   POST=0 bench/sloshing/runModels.sh          # solver and energyBudget only (the closure table)
 # Each run is a copy of tutorials/heaveSloshing2D in $WORK/<model>-N<N> (default
 # bench/sloshing/runs); a failed model is reported and the others go on. The comparison is
 # energyBudget -compare over the runs that finished: $WORK/compare-N<N>/energyBudgetCompare.png,
