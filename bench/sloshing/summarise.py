@@ -4,16 +4,34 @@
     /usr/bin/python3 bench/sloshing/summarise.py [WORK]      (WORK: default bench/sloshing/runs)
 
 For each run folder <tutorial>-<model>-N<N>: particles, steps, sphFoam wall time, wall-guard
-corrections, and the energyBudget end values over dE (WNF, QV, Qomega, EFS, QN explicit,
-QN residual, |QN - QNresidual|); a run that did not finish gets its error line."""
+corrections and the energy they removed (K - P, = -QN_guard; "?" for a log of a build before the
+potential part was booked), and the energyBudget end values over dE (WNF, QV, Qomega, EFS, QN explicit,
+QN residual, |QN - QNresidual| at the end and its largest value over the run, from
+postProcessing/energy/0/energy.dat); a run that did not finish gets its error line."""
 import pathlib
 import re
 import sys
 
 work = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent / "runs")
-print("| tutorial | model | N | particles (fluid + wall) | steps | wall time [s] | guard corrections | "
-      "WNF/dE | QV/dE | Qomega/dE | EFS/dE | QN/dE | QNres/dE | abs(QN - QNres)/dE |")
-print("|" + " --- |" * 14)
+print("| tutorial | model | N | particles (fluid + wall) | steps | wall time [s] | guard corrections | guard energy [J] | "
+      "WNF/dE | QV/dE | Qomega/dE | EFS/dE | QN/dE | QNres/dE | abs(QN - QNres)/dE | max over the run |")
+print("|" + " --- |" * 16)
+
+
+def largestGap(case, dE):
+    """max |QN - QNresidual| / dE over the rows of the energy object's file (None without it)."""
+    files = sorted(case.glob("postProcessing/energy/*/energy.dat"))
+    if not files or not dE:
+        return None
+    columns, worst = None, 0.0
+    for line in files[0].read_text().splitlines():
+        if line.startswith("# time"):
+            columns = line.split()[1:]
+        elif line and not line.startswith("#") and columns:
+            row = line.split()
+            worst = max(worst, abs(float(row[columns.index("QN")]) - float(row[columns.index("QNresidual")])))
+    return worst / dE
+
 for run in sorted(work.glob("*-N*")):
     m = re.match(r"(heaveSloshing[23]D)-(\w+)-N([0-9.]+)$", run.name)
     if not m:
@@ -25,6 +43,8 @@ for run in sorted(work.glob("*-N*")):
     particles = f"{parts[1]} + {parts[2]}" if parts else "?"
     end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
     guard = re.search(r"Wall guard: (\d+) corrections", log)
+    removed = re.search(r"energy removed ([0-9.eE+-]+) J = -QN_guard", log)
+    removed = f"{float(removed[1]):.3g}" if removed else ("0" if not guard else "?")
     if not end:
         error = [l for l in log.splitlines() if "error" in l]
         print(f"| {tutorial} | {model} | {n} | {particles} | failed | | | {error[-1] if error else 'did not finish'} |")
@@ -35,6 +55,9 @@ for run in sorted(work.glob("*-N*")):
         hit = re.search(rf"^\s+{key}\s+(-?[0-9.eE+-]+)", budget, re.M)
         values[key] = float(hit[1]) if hit else float("nan")
     closure = re.search(r"\|QN - QNresidual\| / dE = ([0-9.eE+-]+)", budget)
-    print(f"| {tutorial} | {model} | {n} | {particles} | {end[1]} | {float(end[2]):.0f} | {guard[1] if guard else 0} | "
+    dE = re.search(r"dE = .* = ([0-9.eE+-]+) J", budget)
+    worst = largestGap(case, float(dE[1]) if dE else None)
+    print(f"| {tutorial} | {model} | {n} | {particles} | {end[1]} | {float(end[2]):.0f} | {guard[1] if guard else 0} | {removed} | "
           + " | ".join(f"{values[k]:.3g}" for k in ("WNF", "QV", "Qomega", "EFS", "QN", "QNresidual"))
-          + f" | {float(closure[1]):.3g} |" if closure else " | ? |")
+          + (f" | {float(closure[1]):.3g}" if closure else " | ?")
+          + (f" | {worst:.3g} |" if worst is not None else " | ? |"))
