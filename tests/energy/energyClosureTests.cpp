@@ -198,8 +198,11 @@ TEST_CASE("energy closure: the wall guard's corrections are booked in full (kine
                 residual);
     REQUIRE(solver.guardCorrections() >= 3);
     CHECK(q.wall == 0.0);   // no neighbours: no pressure work
-    // Without the potential energy of the mirror the two differ by sum m g.dr of the corrections,
-    // of the order of jumpScale per correction.
-    CHECK(std::abs(explicitQN - residual) < 1e-6 * (std::abs(q.nonInertial) + std::abs(solver.guardEnergy())));
+    // Without the potential energy of the mirror (booking the kinetic part alone, as before) the
+    // two differ by P = sum -m g.dr of the corrections: the scene makes P far larger than the
+    // tolerance (1.5e-4 J against 7e-7 J, measured).
+    const double tolerance = 1e-6 * (std::abs(q.nonInertial) + std::abs(solver.guardEnergy()));
+    CHECK(std::abs(solver.guardPotentialEnergy()) > 100.0 * tolerance);
+    CHECK(std::abs(explicitQN - residual) < tolerance);
     CHECK(std::abs(explicitQN - residual) < 1e-3 * jumpScale);
 }
