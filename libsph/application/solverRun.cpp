@@ -212,8 +212,9 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     // the summary lines come before "End:", the last line of the log (scripts look for it there)
     if (solver.guardCorrections() > 0)
         std::printf("Wall guard: %lld corrections (fluid particles put back from beyond the first wall layer), kinetic "
-                    "energy removed %.4g J\n",
-                    static_cast<long long>(solver.guardCorrections()), solver.guardEnergy());
+                    "energy removed %.4g J, potential energy added %.4g J (energy removed %.4g J = -QN_guard)\n",
+                    static_cast<long long>(solver.guardCorrections()), solver.guardKineticEnergy(),
+                    solver.guardPotentialEnergy(), solver.guardEnergy());
     if (steps > 0) {
         std::printf("End: %lld steps in %.2f s wall time (%.1f steps/s, %.4g particle-steps/s, %.3g us per particle per RK stage)\n",
                     static_cast<long long>(steps), wall, steps / wall, steps * static_cast<double>(solver.fluidCount()) / wall,
