@@ -29,7 +29,7 @@ OUT = os.path.join(ROOT, "docs", "stability")
 MODELS = ["standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"]
 CASES = ["hydrostatic100k", "damBreak", "damBreakInviscid", "damBreakStiff", "rotatingPatch",
          "ellipticDropA0x3", "heave2g", "heaveInviscid", "heaveCoarse", "heaveFine"]
-PICTURE_CASES = ["rotatingPatch", "ellipticDropA0x3", "damBreakInviscid", "heave2g"]
+PICTURE_CASES = ["hydrostatic100k", "rotatingPatch", "ellipticDropA0x3", "damBreakInviscid", "heave2g"]
 HDX = 2.0
 
 

@@ -57,6 +57,7 @@ stabilityCase() {
         withMonitors "$c"
         info "$c" "case=$name" "model=$model" "$@"
         runCase "$c" "$setupArgs" "-set model=$model $solverArgs"
+        info "$c" "case=$name" "model=$model" "$@"   # again: runCase clears a case it starts afresh
     done
 }
 
