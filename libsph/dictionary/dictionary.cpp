@@ -34,7 +34,7 @@ Token::Type valueType(LexToken::Kind kind)
 } // namespace
 
 Parser::Parser(const std::string& text, std::string file, bool isFile)
-    : tokens_(tokenize(text, file, isFile)), file_(std::move(file)), isFile_(isFile)
+    : tokens_(tokenize(text, file, isFile)), file_(std::move(file))
 {
 }
 

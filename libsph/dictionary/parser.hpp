@@ -37,7 +37,6 @@ class Parser {
     std::vector<LexToken> tokens_;
     std::size_t pos_ = 0;
     std::string file_;
-    bool isFile_;
     int depth_ = 0;
 };
 
