@@ -14,6 +14,11 @@ endif()
 option(SPH_WITH_OPENMP "Parallelise particle loops with OpenMP" ON)
 option(SPH_NATIVE "Compile with -march=native (not portable)" OFF)
 option(SPH_BUILD_TESTS "Build the Catch2 test suite" ON)
+# libFuzzer targets for the dictionary parser (tests/fuzz, bench/fuzz/run.sh); clang only.
+option(SPH_FUZZ "Build the libFuzzer targets of the dictionary parser (needs clang++)" OFF)
+if(SPH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SPH_FUZZ needs libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12's -Wrestrict reports std::string concatenations inside libstdc++ (char_traits.h) as
@@ -49,6 +54,9 @@ add_subdirectory(utilities)
 if(SPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SPH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY etc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sphFoam/etc)
