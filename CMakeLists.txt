@@ -14,6 +14,7 @@ endif()
 option(SPH_WITH_OPENMP "Parallelise particle loops with OpenMP" ON)
 option(SPH_NATIVE "Compile with -march=native (not portable)" OFF)
 option(SPH_BUILD_TESTS "Build the Catch2 test suite" ON)
+include(cmake/sanitize.cmake)
 # libFuzzer targets for the dictionary parser (tests/fuzz, bench/fuzz/run.sh); clang only.
 option(SPH_FUZZ "Build the libFuzzer targets of the dictionary parser (needs clang++)" OFF)
 if(SPH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -22,6 +22,24 @@ function(sph_test name)
     TEST_PREFIX "${name}: "
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1")
+  if(SPH_SANITIZE)
+    sph_sanitized_tests(${name} "${T_LABELS}")
+  endif()
+endfunction()
+
+# In a sanitized build every test also gets the label `sanitize` and the sanitizer runtime
+# options. catch_discover_tests passes PROPERTIES on as a flat list, which cannot carry a
+# list-valued LABELS or ENVIRONMENT, so they are set by a file CTest reads after the
+# discovered tests (and their list ${name}_TESTS; unset when the binary was not built).
+function(sph_sanitized_tests name labels)
+  sph_sanitizer_environment(env)
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/${name}_sanitize.cmake)
+  file(WRITE ${file} "if(${name}_TESTS)\n"
+                     "  set_tests_properties(\${${name}_TESTS} PROPERTIES\n"
+                     "    LABELS [==[${labels};sanitize]==]\n"
+                     "    ENVIRONMENT [==[OMP_NUM_THREADS=1;${env}]==])\n"
+                     "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
 endfunction()
 
 foreach(area core dictionary case io kernel neighbour setup operators freeSurface solver motion deltaStar riemann energy functionObjects apps utilities)
@@ -34,3 +52,7 @@ endforeach()
 add_test(NAME "install: applications in prefix/bin run"
   COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/testInstall' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/testInstall' > /dev/null && for app in caseSetup sphFoam vorticityField freeSurfaceExtract energyBudget; do '${CMAKE_BINARY_DIR}/testInstall/bin/'$app -help > /dev/null || exit 1; done")
 set_tests_properties("install: applications in prefix/bin run" PROPERTIES LABELS app)
+if(SPH_SANITIZE)
+  sph_sanitizer_environment(env)
+  set_tests_properties("install: applications in prefix/bin run" PROPERTIES LABELS "app;sanitize" ENVIRONMENT "${env}")
+endif()
