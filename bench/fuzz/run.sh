@@ -2,8 +2,9 @@
 # Builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and fuzzes each for a
 # bounded time, then prints executions, executions/s and coverage.
 #   bench/fuzz/run.sh [SECONDS] [TARGET ...]   default: 300 s each of dictionaryFuzz overridesFuzz
-# Seeds: every tutorial dictionary (tutorials/*/system/*, tutorials/*/constant/*) and the saved
-# regression inputs for dictionaryFuzz; bench/fuzz/overridesSeeds for overridesFuzz. The growing
+# Seeds: every tutorial dictionary (tutorials/*/system/*, tutorials/*/constant/*), the hand-written
+# bench/fuzz/dictionarySeeds (numbers at the integer limits, strings, comments) for dictionaryFuzz;
+# bench/fuzz/overridesSeeds for overridesFuzz; and each target's saved regression inputs. The growing
 # corpus stays in build-fuzz/corpus/TARGET, so later runs continue from it. A crash, hang
 # (-timeout) or sanitizer report stops the target and leaves the input in build-fuzz/artifacts/;
 # minimise it (TARGET -minimize_crash=1 FILE), save it under tests/dictionary/fuzzRegressions/
@@ -30,7 +31,9 @@ for f in "$root"/tutorials/*/system/* "$root"/tutorials/*/constant/*; do
     case=$(basename "$(dirname "$(dirname "$f")")")
     cp "$f" "$seeds/dictionaryFuzz/$case.$(basename "$f")"
 done
-cp "$root"/tests/dictionary/fuzzRegressions/* "$seeds/dictionaryFuzz/" 2>/dev/null || true
+cp "$here"/dictionarySeeds/* "$seeds/dictionaryFuzz/"
+cp "$root"/tests/dictionary/fuzzRegressions/dictionary-* "$seeds/dictionaryFuzz/" 2>/dev/null || true
+cp "$root"/tests/dictionary/fuzzRegressions/overrides-* "$seeds/overridesFuzz/" 2>/dev/null || true
 cp "$here"/overridesSeeds/* "$seeds/overridesFuzz/"
 
 status=0

@@ -13,6 +13,13 @@ endfunction()
 set(SPH_FUZZ_FLAGS -fsanitize=address,undefined,float-cast-overflow
                    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -g)
 
+# SPH_FUZZ_COVERAGE: source-based coverage instead, to measure what a corpus reaches
+# (bench/fuzz/coverage.sh).
+option(SPH_FUZZ_COVERAGE "Instrument the fuzz targets for llvm-cov" OFF)
+if(SPH_FUZZ_COVERAGE)
+  list(APPEND SPH_FUZZ_FLAGS -fprofile-instr-generate -fcoverage-mapping)
+endif()
+
 sph_fuzzed_sources(fuzzedSources)
 add_library(sphFuzzed STATIC ${fuzzedSources} exerciseDictionary.cpp fuzzInputs.cpp)
 target_include_directories(sphFuzzed PUBLIC ${PROJECT_SOURCE_DIR}/libsph)
