@@ -86,12 +86,15 @@ class Converter {
         if (s.front() == '+') s.remove_prefix(1);
         long exact = 0;
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), exact);
-        if (ec == std::errc() && end == s.data() + s.size()) {
-            if (exact < lowest || exact > highest) fail(t.line, what, t.describe() + " (out of range)");
+        if (end == s.data() + s.size()) { // written as an integer: exact, or beyond even a long
+            if (ec != std::errc() || exact < lowest || exact > highest)
+                fail(t.line, what, t.describe() + " (out of range)");
             return exact;
         }
         if (value != std::floor(value)) fail(t.line, what, t.describe());
-        if (value < double(lowest) || value > double(highest))
+        // lowest = -2^k is exact as a double but highest = 2^k - 1 need not be (LONG_MAX rounds
+        // up to 2^63, which no long holds), so the range ends at -lowest, exclusive.
+        if (value < double(lowest) || value >= -double(lowest))
             fail(t.line, what, t.describe() + " (out of range)");
         return static_cast<long>(value);
     }

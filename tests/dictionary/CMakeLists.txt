@@ -3,3 +3,11 @@ sph_test(dictionaryTests
   SOURCES parserTests.cpp lookupTests.cpp errorTests.cpp overrideTests.cpp
   LIBS sphCore
   LABELS unit)
+
+# The fuzz targets' code (tests/fuzz) replaying the saved fuzzRegressions/ inputs.
+sph_test(dictionaryFuzzRegressionTests
+  SOURCES fuzzRegressionTests.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzzInputs.cpp
+          ${PROJECT_SOURCE_DIR}/tests/fuzz/exerciseDictionary.cpp
+  LIBS sphCore
+  LABELS unit)
+target_include_directories(dictionaryFuzzRegressionTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 using sph::Dictionary;
 
 namespace {
@@ -177,6 +179,36 @@ TEST_CASE("wrongly typed values", "[dictionary][errors]")
         "system/controlDict line 1: expected a sub-dictionary 'x { ... }' for 'x', found number 1");
     REQUIRE_THROWS_WITH(d.getChoice("g", {"a", "b"}, "model"),
                         "system/controlDict line 5: expected one of (a b) for 'g', found list of 3");
+}
+
+// 2^63 = 9223372036854775808 is where long ends; as a double it equals double(LONG_MAX), so
+// a range check against LONG_MAX let it through to a cast with undefined behaviour (UBSan,
+// float-cast-overflow).
+TEST_CASE("integers at the ends of long are exact or out of range", "[dictionary][errors]")
+{
+    const Dictionary d = parse("max 9223372036854775807;\n"
+                               "min -9223372036854775808;\n"
+                               "past 9223372036854775808;\n"
+                               "below -9223372036854775809;\n"
+                               "pastFloat 9223372036854775808.0;\n"
+                               "pastExp 9.223372036854775808e18;\n"
+                               "minFloat -9.223372036854775808e18;\n"
+                               "intEnd 2147483648.0;\n");
+    CHECK(d.get<long>("max") == std::numeric_limits<long>::max());
+    CHECK(d.get<long>("min") == std::numeric_limits<long>::min());
+    CHECK(d.get<long>("minFloat") == std::numeric_limits<long>::min());
+    REQUIRE_THROWS_WITH(d.get<long>("past"), "system/controlDict line 3: expected an integer for 'past', "
+                                             "found number 9223372036854775808 (out of range)");
+    REQUIRE_THROWS_WITH(d.get<long>("below"), "system/controlDict line 4: expected an integer for 'below', "
+                                              "found number -9223372036854775809 (out of range)");
+    REQUIRE_THROWS_WITH(d.get<long>("pastFloat"),
+                        "system/controlDict line 5: expected an integer for 'pastFloat', "
+                        "found number 9223372036854775808.0 (out of range)");
+    REQUIRE_THROWS_WITH(d.get<long>("pastExp"), "system/controlDict line 6: expected an integer for 'pastExp', "
+                                                "found number 9.223372036854775808e18 (out of range)");
+    REQUIRE_THROWS_WITH(d.get<int>("intEnd"), "system/controlDict line 8: expected an integer for 'intEnd', "
+                                              "found number 2147483648.0 (out of range)");
+    CHECK(d.get<long>("intEnd") == 2147483648L);
 }
 
 TEST_CASE("missing keys name the file and the sub-dictionary", "[dictionary][errors]")
