@@ -3,7 +3,8 @@
 usage: /usr/bin/python3 bench/validation/analyse.py [hydrostatic] [buchner] [front]   (default: all three)
        /usr/bin/python3 bench/validation/analyse.py taylorGreen | patch | drop | standingWave   (cases.py;
        their runs default to bench/validation/runs-cases)
-Environment: VAL_WORK (the runs, default bench/validation/runs), VAL_OUT (PNG folder, default docs/validation).
+Environment: VAL_WORK (the runs, default bench/validation/runs), VAL_OUT (PNG folder, default docs/validation),
+VAL_MODELS (the models, default "standardSPH deltaSPH").
 
 Reads the cases under $VAL_WORK (default bench/validation/runs), prints markdown tables (the ones
 of docs/validation.md) and writes PNGs into docs/validation/. A case that is missing, unfinished
@@ -27,8 +28,11 @@ import sphCase  # noqa: E402
 WORK = os.environ.get("VAL_WORK", os.path.join(HERE, "runs"))
 OUT = os.environ.get("VAL_OUT", os.path.join(ROOT, "docs", "validation"))
 REF = os.path.join(ROOT, "etc", "reference")
-MODELS = ["standardSPH", "deltaSPH"]
-COLOURS = {"standardSPH": "tab:red", "deltaSPH": "tab:blue"}
+# VAL_MODELS: the models of the tables (default the two of the solver issue), e.g.
+# VAL_MODELS="riemannSPH rhodSPH deltaStarSPH"
+MODELS = os.environ.get("VAL_MODELS", "standardSPH deltaSPH").split()
+COLOURS = {"standardSPH": "tab:red", "deltaSPH": "tab:blue", "riemannSPH": "tab:green", "rhodSPH": "tab:purple",
+           "deltaStarSPH": "tab:orange"}
 MARKERS = ["o", "s", "^", "D"]
 
 
@@ -231,7 +235,7 @@ def hydrostatic():
     cost_plot(os.path.join(OUT, "hydrostatic_error_walltime.png"),
               "Hydrostatic tank, >= 20 000 steps", r"RMS $(p - \rho_0 g (H-y))/\rho_0 g H$", points)
     if histories:
-        fig, axes = plt.subplots(2, 2, figsize=(8.5, 6), sharex=True, sharey="row")
+        fig, axes = plt.subplots(2, len(MODELS), figsize=(4.25 * len(MODELS), 6), sharex=True, sharey="row", squeeze=False)
         for (model, N), hist in histories.items():
             k = res.index(N)
             ts = [h["t"] * math.sqrt(9.81 / H) for h in hist]
