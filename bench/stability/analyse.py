@@ -9,8 +9,8 @@ object: the explicit numerical dissipation against the residual of the balance),
 noise RMS(p - <p>) / p_ref with <p> the kernel-weighted linear least-squares fit over the fluid
 neighbours at the particle (last written state), the particle disorder std(d_nn) / dx and min(d_nn) / dx
 (nearest-neighbour distance, last written state), the steps and the wall time.
-With --pictures: a PNG of the last state of every run of the cases in PICTURE_CASES, coloured
-by pressure, in docs/stability/.
+With --pictures: a PNG of the last state of every run of the cases in PICTURE_CASES and of every
+failed run, coloured by pressure, in docs/stability/.
 """
 import math
 import os
@@ -29,7 +29,7 @@ OUT = os.path.join(ROOT, "docs", "stability")
 MODELS = ["standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"]
 CASES = ["hydrostatic100k", "damBreak", "damBreakInviscid", "damBreakStiff", "rotatingPatch",
          "ellipticDropA0x3", "heave2g", "heaveInviscid", "heaveCoarse", "heaveFine"]
-PICTURE_CASES = ["hydrostatic100k", "rotatingPatch", "ellipticDropA0x3", "damBreakInviscid", "heave2g"]
+PICTURE_CASES = ["hydrostatic100k", "rotatingPatch"]   # and every failed run
 HDX = 2.0
 
 
@@ -163,7 +163,7 @@ def main():
                 name, model, cell(r), r.get("steps", "-"), g(r.get("wall"), 3), g(r.get("volumeError")),
                 g(r.get("massError")), g(r.get("residual")), g(r.get("QNres")), g(r.get("guard")),
                 g(r.get("noise")), g(r.get("disorder")), g(r.get("dmin"))))
-            if pictures and name in PICTURE_CASES:
+            if pictures and (name in PICTURE_CASES or r["status"] == "failed"):
                 picture(case, name, model)
 
 

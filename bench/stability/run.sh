@@ -83,7 +83,7 @@ for name in $CASES; do
         stabilityCase "$name" rotatingPatch2D "-set dx=0.025" "-set endTime=31.4 -set writeInterval=1.57" \
             pref=0.147 Eref=0.0833 H=1 dx=0.025 ;;
     ellipticDropA0x3)   # A0 = 300 (velocities x3, pressure x9), to tau = A0 t = 1.5; E_ref = EK(0) = A0^2 pi/4
-        EDIT='s/"-100\*x" "100\*y"/"-300*x" "300*y"/; s/1e4\*/9e4*/' \
+        EDIT='s/"-100\*x" "100\*y"/"-300*x" "300*y"/; s/1e4\*/9e4*/; s/^domain .*/domain { min (-2 -4); max (2 4); }/' \
         stabilityCase "$name" ellipticDrop2D "-set dx=0.025" "-set endTime=0.005 -set writeInterval=0.00025" \
             pref=45000 Eref=70686 H=1 dx=0.025 ;;
     heave2g)
