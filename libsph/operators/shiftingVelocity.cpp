@@ -1,6 +1,7 @@
 // Shifting velocity of the quasi-Lagrangian models (numerics.md 5a-5b).
 #include "operators/shiftingVelocity.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -23,14 +24,19 @@ void computeShiftingVelocity(const StageFields<D>& f, const std::vector<Vec<D>>&
         const auto i = static_cast<std::size_t>(k);
         if (f.kind[i] != Kind::fluid || (surface && surface[i])) continue;
         Vec<D> sum = Vec<D>::Zero();
+        double wallGamma = 0.0;   // sum over wall j of W_ij V_j: 1/2 on a flat wall face, 0 beyond 2h
         cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
             if (r2 >= support2 || j == i) return;
             const double r = std::sqrt(r2);
-            const double ratio = kernel.value(r) * inverseWdx;
-            const double weight = 1.0 + s.R * std::pow(ratio, s.n);
+            const double w = kernel.value(r);
+            const double weight = 1.0 + s.R * std::pow(w * inverseWdx, s.n);
             sum += (weight * f.volume[j] * kernel.gradientFactor(r)) * rij;
+            if (f.kind[j] != Kind::fluid) wallGamma += w * f.volume[j];
         });
-        Vec<D> du = -scale * sum;
+        // ALE wall condition: the transport velocity u + du of a particle at a fixed wall must not
+        // cross it, and nothing in the pressure resists du; the shift fades out linearly in the wall's
+        // share of the kernel, to 0 at a face (docs/theory.md, "Shifting at a wall").
+        Vec<D> du = -(scale * std::max(0.0, 1.0 - 2.0 * wallGamma)) * sum;
         if (band && band[i]) du -= du.dot(normal[i]) * normal[i];
         const double magnitude = du.norm();
         if (magnitude > bound) du *= bound / magnitude;

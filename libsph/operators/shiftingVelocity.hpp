@@ -1,7 +1,9 @@
 // The particle-shifting velocity of the quasi-Lagrangian models (numerics.md 5a-5b, the
 // delta-LES-SPH law): du_i = -l Ma c0 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j with
 // l Ma c0 = l Umax, bounded by |du_i| <= Umax / 2; zero on free-surface particles, tangential
-// (I - n n) du in the band near the free surface; zero on walls.
+// (I - n n) du in the band near the free surface; zero on walls, and scaled by
+// max(0, 1 - 2 sum_{j wall} W_ij V_j) near them, so that it fades out to 0 at a wall face (the ALE
+// wall condition, docs/theory.md "Shifting at a wall").
 #pragma once
 #include "kernel/wendlandC2.hpp"
 #include "models/stageFields.hpp"

@@ -334,3 +334,46 @@ TEST_CASE("deltaStarSPH dam break (tutorials/damBreak2D, H/dx = 25, c0 40) runs 
         if (solver.particles().kind[i] == Kind::fluid) right = std::max(right, solver.particles().position[i][0]);
     CHECK(right > 1.5);
 }
+
+namespace {
+
+// The dam break of tutorials/damBreak2D at H/dx = 15 to t = 1.4 s (past the far-wall impact, the
+// run-up and the plunging jet's fall).
+void coarseDamBreak(const std::string& model)
+{
+    CaseText c;
+    c.setup = "dimension 2; dx 0.02; domain { min (0 0); max (1.61 0.9); } walls { layers auto; }"
+              "regions { column { shape box; min (0 0); max (0.6 0.3); pressure hydrostatic; } }";
+    c.physical = "rho0 1000; nu 1e-6; g (0 -9.81); c0 40;";
+    c.schemes = "model " + model + "; hdx 2; les { Cs 0.12; }";
+    auto solver = makeSolver(c);
+    const double endTime = 1.4;
+    const double columnEnergy = 1000.0 * 0.6 * 0.3 * 9.81 * 0.15;   // M g H / 2 per metre [J]
+    bool failed = false;
+    std::string failure;
+    try {
+        while (solver.time() < endTime - 1e-12) solver.advance(endTime);
+    } catch (const sph::SolverFailure& e) {
+        failed = true;
+        failure = e.what();
+    }
+    std::printf("[damBreak %s] t = %.4f s: %lld wall-guard corrections, energy removed %.3g J = %.3g %% of M g H/2%s%s\n",
+                model.c_str(), solver.time(), static_cast<long long>(solver.guardCorrections()), solver.guardEnergy(),
+                100.0 * solver.guardEnergy() / columnEnergy, failed ? ", FAILED: " : "", failure.c_str());
+    INFO(failure);
+    REQUIRE_FALSE(failed);
+    CHECK(solver.time() == Approx(endTime).epsilon(1e-12));
+    // The guard is a safety net, not the wall: what it takes out stays below 1 % of the column's
+    // energy (deltaSPH: 0.5 %). Before the ALE wall condition of the shifting velocity, shifting
+    // carried particles into the walls at the far corner and the run failed at t = 1.24 s (rhodSPH at
+    // 1.00 s; rhodSPH is not tested here: its run is marginal for another reason, docs/theory.md).
+    CHECK(std::abs(solver.guardEnergy()) < 0.01 * columnEnergy);
+}
+
+} // namespace
+
+TEST_CASE("deltaStarSPH dam break at H/dx = 15 survives the far-wall impact; the wall guard is idle",
+          "[deltaStar][physics][damBreak][walls]")
+{
+    coarseDamBreak("deltaStarSPH");
+}

@@ -283,6 +283,68 @@ TEST_CASE("shifting velocity: zero on free-surface particles, tangential in the 
     }
 }
 
+TEST_CASE("shifting velocity fades out to zero at a wall (ALE wall condition), unchanged away from it",
+          "[deltaStar][shifting][walls]")
+{
+    // A jittered block whose bottom four rows become a wall on the exact lattice (below y = 4 dx).
+    Block b(24, 20, 0.2, 57u);
+    const double face = 4.0 * b.dx;
+    for (std::size_t i = 0; i < b.set.size(); ++i) {
+        Vec<2>& r = b.set.position[i];
+        if (r[1] >= face) continue;
+        b.set.kind[i] = Kind::wall;
+        r = Vec<2>((std::floor(r[0] / b.dx) + 0.5) * b.dx, (std::floor(r[1] / b.dx) + 0.5) * b.dx);
+    }
+    sph::sortByCell(b.cells, b.set);
+    b.refresh();
+    b.renormalise();
+    b.detect();
+    const double uMax = 1.0;
+    const std::vector<Vec<2>> du = shift(b, uMax, true);
+    int nearWall = 0, away = 0;
+    double largestFactorNearFace = 0.0;
+    for (std::size_t i = 0; i < b.set.size(); ++i) {
+        if (b.set.kind[i] != Kind::fluid) {
+            CHECK(du[i] == Vec<2>::Zero());
+            continue;
+        }
+        if (b.fs.surface[i] || b.fs.band[i]) continue;   // the free-surface rules, tested above
+        const Vec<2>& r = b.set.position[i];
+        if (r[0] < 3.0 * b.h || r[0] > b.nx * b.dx - 3.0 * b.h) continue;   // the block's open sides
+        // The wall's share of the kernel, Gamma_w = sum over wall j of W_ij V_j.
+        double wallGamma = 0.0;
+        b.forNeighbours(i, [&](std::size_t j, const Vec<2>& rij, const Vec<2>&) {
+            if (b.set.kind[j] != Kind::fluid) wallGamma += b.volume[j] * b.kernel.value(rij.norm());
+        });
+        const double scale = shiftScale(b, i, uMax);
+        const double factor = std::max(0.0, 1.0 - 2.0 * wallGamma);
+        Vec<2> expected = factor * bruteShift(b, i, uMax);
+        if (expected.norm() > 0.5 * uMax) expected *= 0.5 * uMax / expected.norm();
+        INFO("fluid particle " << b.set.id[i] << " at " << r.transpose() << ": du " << du[i].transpose()
+                               << ", expected " << expected.transpose() << ", Gamma_w " << wallGamma);
+        CHECK((du[i] - expected).norm() <= 1e-12 * scale);
+        (wallGamma > 0.0 ? nearWall : away)++;
+        // Beyond 2h from the face the wall is out of reach: the law as before.
+        if (r[1] > face + 2.0 * b.h + 0.2 * b.dx) CHECK(wallGamma == 0.0);
+        // In the first fluid row the shift keeps 0.37 of its strength at dx/2 from the face of the
+        // lattice wall (0.50 at 0.7 dx, the row's jitter); at the face itself 0 (Gamma_w = 1/2).
+        if (r[1] < face + 0.75 * b.dx) largestFactorNearFace = std::max(largestFactorNearFace, factor);
+    }
+    CHECK(nearWall > 30);
+    CHECK(away > 30);
+    CHECK(largestFactorNearFace > 0.0);
+    CHECK(largestFactorNearFace < 0.55);
+    // Gamma_w of a point on the face of the lattice wall is 1/2 to the lattice's quadrature error.
+    double faceGamma = 0.0;
+    const Vec<2> onFace(0.5 * b.nx * b.dx, face);
+    for (std::size_t j = 0; j < b.set.size(); ++j)
+        if (b.set.kind[j] != Kind::fluid) {
+            const double rj = (onFace - b.set.position[j]).norm();
+            if (rj < b.kernel.support()) faceGamma += b.volume[j] * b.kernel.value(rj);
+        }
+    CHECK(faceGamma == Approx(0.5).margin(0.02));
+}
+
 TEST_CASE("shifting velocity is bounded by Umax / 2", "[deltaStar][shifting]")
 {
     Block b(20, 20, 0.45, 17u);

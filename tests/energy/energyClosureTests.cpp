@@ -109,14 +109,16 @@ TEST_CASE("energy closure: riemannSPH, explicit and residual Q_N agree", "[energ
 TEST_CASE("energy closure: deltaStarSPH and rhodSPH, explicit and residual Q_N agree", "[energy][closure]")
 {
     // deltaStarSPH: with delta_i capped at 0.1 h c0 (deltaMax) its step is the acoustic one, as
-    // deltaSPH's, no longer cut by the diffusive limit; the residual left is then mostly RK4 error
-    // (0.61 % at CFL 1, measured), which falls with the step.
+    // deltaSPH's, no longer cut by the diffusive limit; the residual left is then RK4 error at the
+    // impact near t = 0.08 s, which falls with the step. Measured since the shift fades out at the
+    // walls (docs/theory.md, "Shifting at a wall"): 1.17 % at CFL 1, 0.77 % at 0.5 (the impact
+    // differs between the two), 0.099 % at 0.25, 0.049 % at 0.125. (Before: 0.61 % at CFL 1.)
     const Closure starCoarse = run("model deltaStarSPH;", 0.15, 1.0);
-    const Closure starFine = run("model deltaStarSPH;", 0.15, 0.5);
-    INFO("deltaStarSPH |QN - QNres| / WNF at CFL 1 and 0.5: " << starCoarse.mismatch() << ", " << starFine.mismatch());
-    CHECK(starCoarse.mismatch() < 1e-2);
-    CHECK(starFine.mismatch() < 4e-3);
-    CHECK(starFine.mismatch() < 0.5 * starCoarse.mismatch());
+    const Closure starFine = run("model deltaStarSPH;", 0.15, 0.25);
+    INFO("deltaStarSPH |QN - QNres| / WNF at CFL 1 and 0.25: " << starCoarse.mismatch() << ", " << starFine.mismatch());
+    CHECK(starCoarse.mismatch() < 2e-2);
+    CHECK(starFine.mismatch() < 2e-3);
+    CHECK(starFine.mismatch() < 0.25 * starCoarse.mismatch());
     // rhodSPH at CFL 1 leaves 1.1 % (measured): its residual is mostly RK4 error, which CFL 0.5
     // takes to 0.2 % (0.25 % measured at dx = 0.004 over 0.3 s).
     const Closure coarse = run("model rhodSPH;", 0.15, 1.0);
