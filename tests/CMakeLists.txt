@@ -18,8 +18,11 @@ function(sph_test name)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
+  # --warn NoTests: a CTest entry whose name Catch cannot match (CMake cuts a name at ';') fails
+  # instead of passing with no test run.
   catch_discover_tests(${name}
     TEST_PREFIX "${name}: "
+    EXTRA_ARGS --warn NoTests
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1")
   if(SPH_SANITIZE)

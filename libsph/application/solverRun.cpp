@@ -3,6 +3,7 @@
 
 #include "application/stopSignals.hpp"
 #include "case/caseDirectory.hpp"
+#include "case/caseLock.hpp"
 #include "case/overrides.hpp"
 #include "case/timeFolders.hpp"
 #include "case/timeName.hpp"
@@ -239,6 +240,9 @@ int runSolver(const CommandLine& cl)
                                     {"caseSetupDict", &dicts.setup, setupSettingsKeys()},
                                     {"motionProperties", &dicts.motion, motionSettingsKeys()}});
     const ControlSettings control = readControlSettings(dicts.control);
+    // One solver per case, from the first change to the case on (a second one would remove the
+    // first's staging folders; docs/robustness.md).
+    const CaseLock lock(caseDir.root(), "sphFoam");
     for (const std::string& line : io::recoverStagedFolders(caseDir.root())) std::cout << "sphFoam: " << line << '\n';
     // A run killed between publishing a folder and rewriting the .pvd left it one time short.
     if (!cl.noVTK() && fs::exists(caseDir.pvdFile())) io::refreshPvd(caseDir);

@@ -4,5 +4,6 @@ list(APPEND SPH_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/commandLine.cpp
   ${CMAKE_CURRENT_LIST_DIR}/overrides.cpp
   ${CMAKE_CURRENT_LIST_DIR}/caseDirectory.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/caseLock.cpp
   ${CMAKE_CURRENT_LIST_DIR}/applicationMain.cpp
 )

@@ -13,6 +13,8 @@ Snapshot takeSnapshot(const fs::path& folder)
     Snapshot files;
     for (const auto& item : fs::recursive_directory_iterator(folder)) {
         if (!item.is_regular_file()) continue;
+        // sphFoam's case lock (libsph/case/caseLock) holds the pid of the last run, not data.
+        if (item.path().filename() == ".sphFoam.lock") continue;
         std::ifstream in(item.path(), std::ios::binary);
         std::stringstream bytes;
         bytes << in.rdbuf();

@@ -46,7 +46,7 @@ TEST_CASE("option guessing is off and unknown options are errors", "[commandLine
     CHECK_THROWS_AS(cl2.parse(2, args2), sph::Error);
 }
 
-TEST_CASE("option -help returns false; a missing case directory is an error", "[commandLine]")
+TEST_CASE("option -help returns false, a missing case directory is an error", "[commandLine]")
 {
     sph::CommandLine cl("tool", "A test tool.", {});
     const char* args[] = {"tool", "-help"};

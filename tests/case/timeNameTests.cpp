@@ -32,7 +32,7 @@ TEST_CASE("accumulated write times give clean names", "[time]")
     }
 }
 
-TEST_CASE("time names parse back; other folder names do not", "[time]")
+TEST_CASE("time names parse back, other folder names do not", "[time]")
 {
     CHECK(*parseTimeName("0.05") == 0.05);
     CHECK(*parseTimeName("0") == 0.0);

@@ -280,7 +280,7 @@ TEST_CASE("deltaStarSPH settings: pressureGradient choices and shifting Uref, ba
 
 // Hidden ([.]): minutes on one core, beyond the ~20 s budget of the suite; run it by name,
 // deltaStarPhysicsTests "[damBreak]". It prints the three step limits every 0.05 s.
-TEST_CASE("deltaStarSPH dam break (tutorials/damBreak2D, H/dx = 25, c0 40) runs to t = 0.6 s; time-step limits",
+TEST_CASE("deltaStarSPH dam break (tutorials/damBreak2D, H/dx = 25, c0 40) runs to t = 0.6 s, time-step limits",
           "[.][deltaStar][physics][damBreak]")
 {
     CaseText c;
@@ -372,7 +372,7 @@ void coarseDamBreak(const std::string& model)
 
 } // namespace
 
-TEST_CASE("deltaStarSPH dam break at H/dx = 15 survives the far-wall impact; the wall guard is idle",
+TEST_CASE("deltaStarSPH dam break at H/dx = 15 survives the far-wall impact, the wall guard is idle",
           "[deltaStar][physics][damBreak][walls]")
 {
     coarseDamBreak("deltaStarSPH");

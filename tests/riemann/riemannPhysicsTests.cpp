@@ -364,7 +364,7 @@ double standingWaveKeptEnergy(const std::string& schemes, int nPeriods)
 // Hidden ([.]): about 40 s per model on one core; run by name, riemannPhysicsTests "[standingWave]".
 // The numbers behind the default of the low-dissipation switch (docs/theory.md): after 2 periods
 // deltaSPH kept 1.003 of E_K(0), riemannSPH with the switch off 0.383, with either reading 1.002.
-TEST_CASE("standing wave: riemannSPH with the default switch keeps the mode's energy over 2 periods; off over-damps",
+TEST_CASE("standing wave: riemannSPH with the default switch keeps the mode's energy over 2 periods, off over-damps",
           "[.][riemann][physics][standingWave]")
 {
     // Inviscid to 1e-5 per period: a scheme that keeps the mode loses at most a few % over 2 periods

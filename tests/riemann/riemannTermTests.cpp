@@ -204,7 +204,7 @@ TEST_CASE("limited jump: zero for a linear field, the sign of the particle diffe
     }
 }
 
-TEST_CASE("low-dissipation switch: beta = 1 off; compression reading acts only on approaching pairs",
+TEST_CASE("low-dissipation switch: beta = 1 off, compression reading acts only on approaching pairs",
           "[riemann][switch]")
 {
     const sph::DissipationSwitch compression{0.0, 1.0, 3.0 / c0}, expansion{0.0, -1.0, 3.0 / c0};
@@ -258,7 +258,7 @@ TEMPLATE_TEST_CASE("MUSCL: no diffusion of linear pressure and velocity fields o
     CHECK(firstU > 1e-3);
 }
 
-TEMPLATE_TEST_CASE("Theta^rho keeps sum V, Theta^u keeps momentum; both powers non-positive (random fields)",
+TEMPLATE_TEST_CASE("Theta^rho keeps sum V, Theta^u keeps momentum, both powers non-positive (random fields)",
                    "[riemann][conservation]", sph::NoReconstruction, sph::MinmodLimiter, sph::VanLeerLimiter,
                    sph::VanAlbadaLimiter)
 {
@@ -330,7 +330,7 @@ TEST_CASE("Theta^rho with wall particles: a hydrostatic (linear) pressure contin
     CHECK(first > 1e-3);
 }
 
-TEST_CASE("riemann settings: defaults vanLeer + expansion switch with eta 3; the words map to the switch constants",
+TEST_CASE("riemann settings: defaults vanLeer + expansion switch with eta 3, the words map to the switch constants",
           "[riemann][settings]")
 {
     const auto read = [](const std::string& text) {
