@@ -17,7 +17,7 @@ MODELS=${MODELS:-"deltaSPH deltaStarSPH"}
 work="$VAL_WORK/freeSurface"
 echo "freeSurface: models $MODELS, threads $OMP_NUM_THREADS, bin $SPH_BIN"
 
-# writeCase CASE DIM: the 3D dictionaries (no tutorial holds them).
+# writeCase CASE NAME: the dictionaries of the 3D cases tank3D and drop3D (no tutorial holds them).
 writeCase() {
     local c=$1 name=$2
     mkdir -p "$c/system" "$c/constant"

@@ -17,7 +17,6 @@ public:
     CaseLock(const CaseLock&) = delete;
     CaseLock& operator=(const CaseLock&) = delete;
 
-    [[nodiscard]] bool held() const { return fd_ >= 0; }
     [[nodiscard]] static std::filesystem::path file(const std::filesystem::path& caseRoot);
 
 private:

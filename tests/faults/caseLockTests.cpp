@@ -15,12 +15,6 @@
 namespace fs = std::filesystem;
 using namespace sphTest;
 
-namespace {
-
-const std::vector<std::string> longRun{"endTime=1", "writeInterval=0.05"};
-
-} // namespace
-
 TEST_CASE("a second sphFoam on a running case stops with one line naming the first, which is unharmed",
           "[faults][lock]")
 {

@@ -7,6 +7,9 @@
 
 namespace sphTest {
 
+// The run the stop-signal and case-lock tests interrupt: long enough to be caught while running.
+inline const std::vector<std::string> longRun{"endTime=1", "writeInterval=0.05"};
+
 // A fresh set-up copy of the case; REQUIREs caseSetup to succeed.
 std::filesystem::path setUpFaultCase(const std::string& tag);
 

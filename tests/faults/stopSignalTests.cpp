@@ -19,8 +19,6 @@ using namespace sphTest;
 
 namespace {
 
-const std::vector<std::string> longRun{"endTime=1", "writeInterval=0.05"};
-
 // The time of the last data row of a .dat file.
 std::string lastRowTime(const fs::path& file)
 {
