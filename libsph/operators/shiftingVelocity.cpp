@@ -6,6 +6,20 @@
 
 namespace sph {
 
+namespace {
+
+// x^n for a whole n, by repeated squaring. The anti-clustering exponent is 4 in every published
+// setting, and std::pow was a tenth of a deltaStarSPH step (docs/performance.md).
+double wholePower(double x, unsigned n)
+{
+    double result = 1.0;
+    for (; n != 0; n >>= 1, x *= x)
+        if (n & 1u) result *= x;
+    return result;
+}
+
+} // namespace
+
 template <int D>
 void computeShiftingVelocity(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                              const WendlandC2<D>& kernel, double dx, double uMax, const ShiftingSettings& s,
@@ -19,6 +33,8 @@ void computeShiftingVelocity(const StageFields<D>& f, const std::vector<Vec<D>>&
     const double inverseWdx = 1.0 / kernel.value(dx);
     const auto n = static_cast<std::ptrdiff_t>(f.size);
     const double support2 = kernel.supportSquared();
+    const bool wholeExponent = s.n >= 0.0 && s.n <= 64.0 && s.n == std::floor(s.n);
+    const auto exponent = wholeExponent ? static_cast<unsigned>(s.n) : 0u;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
@@ -29,7 +45,8 @@ void computeShiftingVelocity(const StageFields<D>& f, const std::vector<Vec<D>>&
             if (r2 >= support2 || j == i) return;
             const double r = std::sqrt(r2);
             const double w = kernel.value(r);
-            const double weight = 1.0 + s.R * std::pow(w * inverseWdx, s.n);
+            const double q = w * inverseWdx;
+            const double weight = 1.0 + s.R * (wholeExponent ? wholePower(q, exponent) : std::pow(q, s.n));
             sum += (weight * f.volume[j] * kernel.gradientFactor(r)) * rij;
             if (f.kind[j] != Kind::fluid) wallGamma += w * f.volume[j];
         });

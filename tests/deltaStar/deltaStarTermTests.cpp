@@ -154,10 +154,10 @@ TEST_CASE("renormalised velocity gradient of a linear velocity field is exact on
 namespace {
 
 // The shifting velocity of the block as the stage preparation computes it.
-std::vector<Vec<2>> shift(const Block& b, double uMax, bool withSurface)
+std::vector<Vec<2>> shift(const Block& b, double uMax, bool withSurface, const sph::ShiftingSettings& s = {})
 {
     std::vector<Vec<2>> du;
-    sph::computeShiftingVelocity<2>(b.fields(), b.set.position, b.cells, b.kernel, b.dx, uMax, sph::ShiftingSettings{},
+    sph::computeShiftingVelocity<2>(b.fields(), b.set.position, b.cells, b.kernel, b.dx, uMax, s,
                                     withSurface ? b.fs.surface.data() : nullptr,
                                     withSurface ? b.fs.band.data() : nullptr,
                                     withSurface ? b.fs.normal.data() : nullptr, du);
@@ -165,9 +165,8 @@ std::vector<Vec<2>> shift(const Block& b, double uMax, bool withSurface)
 }
 
 // The unbounded, unprojected law by brute force: -l Umax sum_j [1 + R (W/W(dx))^n] grad_i W_ij V_j.
-Vec<2> bruteShift(const Block& b, std::size_t i, double uMax)
+Vec<2> bruteShift(const Block& b, std::size_t i, double uMax, const sph::ShiftingSettings& s = {})
 {
-    const sph::ShiftingSettings s;
     Vec<2> sum = Vec<2>::Zero();
     b.forNeighbours(i, [&](std::size_t j, const Vec<2>& rij, const Vec<2>& gradW) {
         const double ratio = b.kernel.value(rij.norm()) / b.kernel.value(b.dx);
@@ -343,6 +342,31 @@ TEST_CASE("shifting velocity fades out to zero at a wall (ALE wall condition), u
             if (rj < b.kernel.support()) faceGamma += b.volume[j] * b.kernel.value(rj);
         }
     CHECK(faceGamma == Approx(0.5).margin(0.02));
+}
+
+TEST_CASE("shifting velocity equals the brute-force law for whole and fractional exponents n", "[deltaStar][shifting]")
+{
+    // A whole n takes repeated squaring, any other n std::pow: both must be the law of numerics.md 5a.
+    Block b(16, 16, 0.2, 5u);
+    b.renormalise();
+    const double uMax = 0.05;
+    for (double n : {0.0, 1.0, 4.0, 7.0, 2.5, 4.3}) {
+        sph::ShiftingSettings s;
+        s.n = n;
+        s.R = 0.5;
+        const std::vector<Vec<2>> du = shift(b, uMax, false, s);
+        double worst = 0.0;
+        int compared = 0;
+        for (std::size_t i = 0; i < b.set.size(); ++i) {
+            const Vec<2> brute = bruteShift(b, i, uMax, s);
+            if (brute.norm() >= 0.5 * uMax) continue;   // the bound acts here (block edges)
+            ++compared;
+            worst = std::max(worst, (du[i] - brute).norm() / shiftScale(b, i, uMax));
+        }
+        INFO("n = " << n << ": " << compared << " particles, worst |du - brute| / scale " << worst);
+        CHECK(compared > 100);
+        CHECK(worst < 1e-12);
+    }
 }
 
 TEST_CASE("shifting velocity is bounded by Umax / 2", "[deltaStar][shifting]")
