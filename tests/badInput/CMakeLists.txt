@@ -13,11 +13,21 @@ file(READ ${table} text)
 # Row names only (the first field): the rest of a row may hold ';', which CMake lists split on.
 string(REGEX MATCHALL "(^|\n)[A-Za-z][A-Za-z0-9_.-]*[ \t]*\\|" heads "${text}")
 set(bases ${CMAKE_CURRENT_BINARY_DIR}/bases)
+# In a sanitized build the applications run under the sanitizers too (the environment passes on to
+# them); a report is a second stderr line and a wrong exit code, so the row fails.
+set(labels app)
+set(environment OMP_NUM_THREADS=1)
+if(SPH_SANITIZE)
+  sph_sanitizer_environment(env)
+  set(labels "app;sanitize")
+  list(APPEND environment ${env})
+endif()
 add_test(NAME "badInput: prepare" COMMAND badInputCase ${table} --prepare ${bases})
-set_tests_properties("badInput: prepare" PROPERTIES LABELS app FIXTURES_SETUP badInputBases ENVIRONMENT "OMP_NUM_THREADS=1")
+set_tests_properties("badInput: prepare" PROPERTIES LABELS "${labels}" FIXTURES_SETUP badInputBases
+                     ENVIRONMENT "${environment}")
 foreach(head IN LISTS heads)
   string(REGEX REPLACE "[\n \t|]" "" name "${head}")
   add_test(NAME "badInput: ${name}" COMMAND badInputCase ${table} ${name} ${bases})
-  set_tests_properties("badInput: ${name}" PROPERTIES LABELS app SKIP_RETURN_CODE 77 FIXTURES_REQUIRED badInputBases
-                       ENVIRONMENT "OMP_NUM_THREADS=1")
+  set_tests_properties("badInput: ${name}" PROPERTIES LABELS "${labels}" SKIP_RETURN_CODE 77
+                       FIXTURES_REQUIRED badInputBases ENVIRONMENT "${environment}")
 endforeach()
