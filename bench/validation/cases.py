@@ -233,8 +233,12 @@ def patch():
             hist[(model, n)] = hs
             e = sphCase.latest_dat(i["case"], "energy")
             end = hs[-1][0]
-            for tw in (3.0, end):
+            picked = []   # omega t = 3, one full turn (2 pi), the end; each written time once
+            for tw in (3.0, 2 * math.pi, end):
                 k = min(range(len(hs)), key=lambda j: abs(hs[j][0] - tw))
+                if k not in picked:
+                    picked.append(k)
+            for k in picked:
                 t, m = hs[k]
                 ek = np.interp(t, e["time"], e["EK"]) / e["EK"][0]
                 de = (np.interp(t, e["time"], e["Etotal"]) - e["Etotal"][0]) / e["EK"][0]
@@ -245,7 +249,7 @@ def patch():
                              "%.2f" % (m["perimeter"] / 4.0), "%.3f" % m["area"],
                              "%.3f / %.3f" % (m["pmin"], m["pmax"]), "%.3f" % ek, "%+.4f" % de])
     print("\n### Rotating square patch, L = 1, omega = 1, inviscid, c0 = 10 omega L\n")
-    print("At omega t = 3 and at the end (t = 0: lattice, std d_nn = std Gamma = 0, no voids): nearest-neighbour distance std and min (in dx); std of the kernel sum "
+    print("At omega t = 3, after one full turn (the written time nearest 2 pi) and at the end (t = 0: lattice, std d_nn = std Gamma = 0, no voids): nearest-neighbour distance std and min (in dx); std of the kernel sum "
           "Gamma = sum_j W_ij V_j over particles >= 2h inside the C = 0.5 contour; voids = connected regions "
           "(not open to the outside) where no particle centre lies within dx of a point: count / total area / "
           "largest, in dx^2; perimeter = length of the C = 0.5 contour (holes included) / 4L; area inside it / L^2; "
@@ -272,7 +276,7 @@ def patch():
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
-    n = res[0]
+    n = max(res)   # the pictures: the finest resolution
     times = sorted({t for (m, nn, t) in snaps if nn == n})
     pick = lambda w: min(times, key=lambda x: abs(x - w))   # noqa: E731
     panels = [(pick(1.5), None), (pick(3.0), None), (pick(3.0), 1.0), (pick(6.5), None), (times[-1], None)]
@@ -332,7 +336,7 @@ def drop():
     names, ref = sphCase.read_reference(os.path.join(REF, "elliptic_drop_semi_axes.csv"))
     aref, bref = np.interp(0.76, ref[:, 0], ref[:, 1]), np.interp(0.76, ref[:, 0], ref[:, 2])
     pref = np.interp(0.76, ref[:, 0], ref[:, 4]) * 1.0 * 100.0 ** 2   # centre pressure, rho0 = 1, A0 = 100, R = 1
-    rows, srows, curves = [], [], {}
+    rows, srows, curves, errors = [], [], {}, {}
     for n in res:
         for model in MODELS:
             i = info("drop", model, n)
@@ -350,15 +354,15 @@ def drop():
                 cur.append((100 * t, am, bm, np.abs(x).max() + dx / 2, np.abs(y).max() + dx / 2, d, f))
             curves[(model, n)] = cur
             tau, am, bm, ae, be, d, f = cur[-1]
-            am0, bm0 = cur[0][1], cur[0][2]
+            rmsp = math.sqrt(np.mean((d["pressure"] - pref * np.maximum(0.0, 1 - (x / aref) ** 2 - (y / bref) ** 2)) ** 2)) / pref
+            errors[(model, n)] = (i["wall"], abs(bm / bref - 1), abs(am / aref - 1), rmsp)
             rows.append([model, n, i["fluid"], i["steps"], "%.1f" % i["wall"], "%.3f" % tau,
                          "%.4f (%+.2f %%)" % (bm, 100 * (bm / bref - 1)), "%.4f (%+.2f %%)" % (am, 100 * (am / aref - 1)),
                          "%.4f (%+.2f %%)" % (be, 100 * (be / bref - 1)), "%.4f (%+.2f %%)" % (ae, 100 * (ae / aref - 1)),
                          "%+.2f %%" % (100 * (np.abs(d["position"][:, 1]).max() / bref - 1)),
                          "%.4f" % (am * bm), "%.3g" % (np.abs(d["pressure"]).max()),
                          "%.3f" % (np.mean(d["pressure"][np.hypot(x / aref, y / bref) < 0.1]) / pref),
-                         "%.3f" % (math.sqrt(np.mean((d["pressure"] - pref * np.maximum(
-                             0.0, 1 - (x / aref) ** 2 - (y / bref) ** 2)) ** 2)) / pref)])
+                         "%.3f" % rmsp])
             # free-surface check. The flow is affine, so the lattice deforms with it and the outer
             # shell of the initial lattice circle stays the outer shell (ring 1: a particle with one of
             # its four lattice neighbours missing at t = 0; ring 2: the next one in).
@@ -409,6 +413,9 @@ def drop():
     os.makedirs(OUT, exist_ok=True)
     fig, axs = plt.subplots(1, 3, figsize=(15, 4), gridspec_kw={"width_ratios": [3, 1.2, 3]})
     # compressible energy against the exact field's, EC = pi a b p_c^2 / (6 rho c0^2) (ab = R^2 = 1)
+    # the time histories at one resolution (40, PySPH's, when it was run); all of them in the next figure
+    nplot = 40 if 40 in res else res[-1]
+    curves = {k: v for k, v in curves.items() if k[1] == nplot}
     for (model, n) in sorted(curves):
         e = sphCase.latest_dat(os.path.join(WORK, "drop", "%s-N%d" % (model, n)), "energy")
         pc = np.interp(100 * e["time"], ref[:, 0], ref[:, 4]) * 1e4
@@ -423,8 +430,8 @@ def drop():
         axs[0].plot([c[0] for c in cur], [c[1] for c in cur], "s--", ms=3, color=COLOURS[model])
     axs[0].set_xlim(0, 0.8); axs[0].set_ylim(0.4, 2.1); axs[0].set_xlabel("tau = A0 t"); axs[0].set_ylabel("semi-axes / R (moments)")
     axs[0].legend(fontsize=7); axs[0].grid(True, lw=0.3)
-    model = "deltaStarSPH" if ("deltaStarSPH", res[0]) in curves else sorted(curves)[0][0]
-    cur = curves[(model, res[0])]
+    model = "deltaStarSPH" if ("deltaStarSPH", nplot) in curves else sorted(curves)[0][0]
+    cur = curves[(model, nplot)]
     d = cur[-1][5]
     fs = d.get("freeSurface")
     ax = axs[1]
@@ -437,6 +444,27 @@ def drop():
     ax.set_aspect("equal"); ax.set_title("%s, tau = %.2f" % (model, cur[-1][0]), fontsize=8); ax.legend(fontsize=6)
     fig.tight_layout()
     path = os.path.join(OUT, "drop_semi_axes.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print("wrote", os.path.relpath(path, ROOT))
+    # error against wall time, every resolution (label: R/dx)
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4))
+    for model in MODELS:
+        pts = sorted((n, v) for (m, n), v in errors.items() if m == model)
+        if not pts:
+            continue
+        for k, (ax, label) in enumerate(zip(axs, ("|b/b_exact - 1| (moments)", "|a/a_exact - 1| (moments)",
+                                                  "RMS (p - p_exact) / p_c"))):
+            ax.loglog([v[0] for _, v in pts], [max(v[k + 1], 1e-6) for _, v in pts], "o-", color=COLOURS[model],
+                      label=model)
+            for n, v in pts:
+                ax.annotate("%d" % n, (v[0], max(v[k + 1], 1e-6)), fontsize=6, xytext=(3, 3),
+                            textcoords="offset points")
+            ax.set_xlabel("wall time [s] (one thread)"); ax.set_ylabel(label); ax.grid(True, which="both", lw=0.3)
+    axs[0].legend(fontsize=7)
+    fig.suptitle("Elliptic drop at tau = 0.76: error against wall time (labels: R/dx)", fontsize=9)
+    fig.tight_layout()
+    path = os.path.join(OUT, "drop_error_walltime.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
