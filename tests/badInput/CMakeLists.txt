@@ -25,9 +25,19 @@ endif()
 add_test(NAME "badInput: prepare" COMMAND badInputCase ${table} --prepare ${bases})
 set_tests_properties("badInput: prepare" PROPERTIES LABELS "${labels}" FIXTURES_SETUP badInputBases
                      ENVIRONMENT "${environment}")
+# VTK's XML writer leaks when a write fails part-way (etc/sanitizers/lsan-vtkFailedWrite.supp):
+# the disk-full rows alone get that suppression.
+set(failedWriteEnvironment ${environment})
+list(FILTER failedWriteEnvironment EXCLUDE REGEX "^LSAN_OPTIONS=")
+list(APPEND failedWriteEnvironment
+     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/etc/sanitizers/lsan-vtkFailedWrite.supp:print_suppressions=0")
 foreach(head IN LISTS heads)
   string(REGEX REPLACE "[\n \t|]" "" name "${head}")
   add_test(NAME "badInput: ${name}" COMMAND badInputCase ${table} ${name} ${bases})
+  set(rowEnvironment ${environment})
+  if(SPH_SANITIZE AND name MATCHES "diskFull$")
+    set(rowEnvironment ${failedWriteEnvironment})
+  endif()
   set_tests_properties("badInput: ${name}" PROPERTIES LABELS "${labels}" SKIP_RETURN_CODE 77
-                       FIXTURES_REQUIRED badInputBases ENVIRONMENT "${environment}")
+                       FIXTURES_REQUIRED badInputBases ENVIRONMENT "${rowEnvironment}")
 endforeach()
