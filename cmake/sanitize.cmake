@@ -23,12 +23,16 @@ endif()
 
 # The runtime options of a sanitized test (a CMake list for the ENVIRONMENT test property):
 # stop at the first error with a stack, check static initialisation order and stack use after
-# return, report leaks, and read the leak suppressions kept (and justified) in etc/sanitizers/lsan.supp.
+# return, report leaks, and read the leak suppressions kept (and justified) in etc/sanitizers/lsan.supp,
+# or in the file of etc/sanitizers named by the optional second argument.
 function(sph_sanitizer_environment out)
-  set(supp ${PROJECT_SOURCE_DIR}/etc/sanitizers)
+  set(suppressions lsan.supp)
+  if(ARGC GREATER 1)
+    set(suppressions ${ARGV1})
+  endif()
   set(${out}
     "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
     "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
-    "LSAN_OPTIONS=suppressions=${supp}/lsan.supp:print_suppressions=0"
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/etc/sanitizers/${suppressions}:print_suppressions=0"
     PARENT_SCOPE)
 endfunction()

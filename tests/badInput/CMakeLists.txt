@@ -15,27 +15,26 @@ string(REGEX MATCHALL "(^|\n)[A-Za-z][A-Za-z0-9_.-]*[ \t]*\\|" heads "${text}")
 set(bases ${CMAKE_CURRENT_BINARY_DIR}/bases)
 # In a sanitized build the applications run under the sanitizers too (the environment passes on to
 # them); a report is a second stderr line and a wrong exit code, so the row fails.
+# VTK's XML writer leaks when a write fails part-way (etc/sanitizers/lsan-vtkFailedWrite.supp):
+# the disk-full rows alone get that suppression.
 set(labels app)
 set(environment OMP_NUM_THREADS=1)
+set(failedWriteEnvironment OMP_NUM_THREADS=1)
 if(SPH_SANITIZE)
-  sph_sanitizer_environment(env)
   set(labels "app;sanitize")
+  sph_sanitizer_environment(env)
   list(APPEND environment ${env})
+  sph_sanitizer_environment(env lsan-vtkFailedWrite.supp)
+  list(APPEND failedWriteEnvironment ${env})
 endif()
 add_test(NAME "badInput: prepare" COMMAND badInputCase ${table} --prepare ${bases})
 set_tests_properties("badInput: prepare" PROPERTIES LABELS "${labels}" FIXTURES_SETUP badInputBases
                      ENVIRONMENT "${environment}")
-# VTK's XML writer leaks when a write fails part-way (etc/sanitizers/lsan-vtkFailedWrite.supp):
-# the disk-full rows alone get that suppression.
-set(failedWriteEnvironment ${environment})
-list(FILTER failedWriteEnvironment EXCLUDE REGEX "^LSAN_OPTIONS=")
-list(APPEND failedWriteEnvironment
-     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/etc/sanitizers/lsan-vtkFailedWrite.supp:print_suppressions=0")
 foreach(head IN LISTS heads)
   string(REGEX REPLACE "[\n \t|]" "" name "${head}")
   add_test(NAME "badInput: ${name}" COMMAND badInputCase ${table} ${name} ${bases})
   set(rowEnvironment ${environment})
-  if(SPH_SANITIZE AND name MATCHES "diskFull$")
+  if(name MATCHES "diskFull$")
     set(rowEnvironment ${failedWriteEnvironment})
   endif()
   set_tests_properties("badInput: ${name}" PROPERTIES LABELS "${labels}" SKIP_RETURN_CODE 77
