@@ -263,7 +263,7 @@ def patch():
     fig, axs = plt.subplots(1, 4, figsize=(15, 3.6))
     for (model, n), hs in sorted(hist.items()):
         ts = [t for t, _ in hs]
-        ls = "-" if n == res[0] else "--"
+        ls = ["-", "--", ":"][min(res.index(n), 2)] if n in res else "-"   # coarse to fine
         axs[0].plot(ts, [m["nnStd"] for _, m in hs], ls, color=COLOURS[model], label="%s L/dx=%d" % (model, n))
         axs[1].plot(ts, [m["gammaStd"] for _, m in hs], ls, color=COLOURS[model])
         axs[2].plot(ts, [m["voidArea"] for _, m in hs], ls, color=COLOURS[model])
@@ -279,7 +279,9 @@ def patch():
     n = max(res)   # the pictures: the finest resolution
     times = sorted({t for (m, nn, t) in snaps if nn == n})
     pick = lambda w: min(times, key=lambda x: abs(x - w))   # noqa: E731
-    panels = [(pick(1.5), None), (pick(3.0), None), (pick(3.0), 1.0), (pick(6.5), None), (times[-1], None)]
+    panels = [(pick(1.5), None), (pick(3.0), None), (pick(3.0), 1.0), (pick(6.5), None)]
+    if times[-1] != panels[-1][0]:   # a run past one turn: its end too
+        panels.append((times[-1], None))
     models = [m for m in MODELS if (m, n) in hist]
     fig, axs = plt.subplots(len(models), len(panels), figsize=(3.0 * len(panels), 3.0 * len(models)), squeeze=False)
     sc = None

@@ -22,8 +22,10 @@ caseDone() { [ -f "$1/log.sphFoam" ] && tail -n 1 "$1/log.sphFoam" | grep -q '^E
 # runCase CASE "caseSetup -set args" "sphFoam -set args": the case folder must already hold
 # system/ and constant/ (prepared by the caller). Writes log.caseSetup, log.sphFoam and
 # run.info (key=value: what the analysis needs that the files do not say).
+# SOLVER_ARGS in the environment: more sphFoam arguments for every run (a parameter sweep, e.g.
+# SOLVER_ARGS="-set riemann.limiter=minmod" with its own VAL_WORK); recorded in run.info.
 runCase() {
-    local c=$1 setupArgs=$2 solverArgs=$3
+    local c=$1 setupArgs=$2 solverArgs="$3${SOLVER_ARGS:+ $SOLVER_ARGS}"
     if caseDone "$c"; then
         echo "  $(basename "$c"): done already ($(tail -n 1 "$c/log.sphFoam" | cut -c1-60)...)"
         return 0
@@ -43,6 +45,7 @@ runCase() {
         # HEAD when the run started; the binaries may be older (see sphFoamBuilt)
         echo "headAtRun=$(git -C "$SPH_ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
         echo "sphFoamBuilt=$(date -Is -r "$SPH_BIN/sphFoam")"
+        echo "solverArgs=$solverArgs"
     } > "$c/run.info"
     # shellcheck disable=SC2086
     if ! "$SPH_BIN/sphFoam" -case "$c" -noVTK $solverArgs > "$c/log.sphFoam" 2>&1; then
