@@ -263,7 +263,7 @@ def patch():
     fig, axs = plt.subplots(1, 4, figsize=(15, 3.6))
     for (model, n), hs in sorted(hist.items()):
         ts = [t for t, _ in hs]
-        ls = ["-", "--", ":"][min(res.index(n), 2)] if n in res else "-"   # coarse to fine
+        ls = ["-", "--", ":"][min(res.index(n), 2)]   # coarse to fine
         axs[0].plot(ts, [m["nnStd"] for _, m in hs], ls, color=COLOURS[model], label="%s L/dx=%d" % (model, n))
         axs[1].plot(ts, [m["gammaStd"] for _, m in hs], ls, color=COLOURS[model])
         axs[2].plot(ts, [m["voidArea"] for _, m in hs], ls, color=COLOURS[model])
