@@ -82,6 +82,7 @@ template <class Source> void accumulate(EnergyIntegrals& q, const Source& p, dou
     q.nonInertial += factor * p.nonInertial;
     q.viscous += factor * p.viscous;
     q.enstrophy += factor * p.enstrophy;
+    q.enstrophyWall += factor * p.enstrophyWall;
     q.wall += factor * p.wall;
     q.shift += factor * p.shift;
     if (q.parts.size() < p.parts.size()) q.parts.resize(p.parts.size(), 0.0);
@@ -131,6 +132,8 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
         columns.push_back(std::string("PN_") + extra);
         columns.push_back(std::string("QN_") + extra);
     }
+    columns.push_back("Pomega_wall");
+    columns.push_back("Qomega_wall");
     file_.emplace(root_, name_, startTime_, columns,
                   std::vector<std::string>{
                       "energy '" + name_ + "': fluid particles, tank frame (numerics.md section 10): EK = 1/2 sum m |u|^2, "
@@ -145,7 +148,9 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
                           "PN_shift = -sum m g.du (particles moving with u + du), "
                           "PN_guard = minus the energy the wall guard removed (kinetic energy of the wall-normal velocity "
                           "minus the EP its mirrored positions added; per step, over dt)",
-                      "QNresidual = Etotal - Etotal(start) - WNF - QV (the same Q_N as the residual of the balance)"});
+                      "QNresidual = Etotal - Etotal(start) - WNF - QV (the same Q_N as the residual of the balance)",
+                      "Pomega_wall, Qomega_wall = the part of Pomega, Qomega from the fluid particles with a wall particle "
+                      "inside their support (their curl includes the no-slip ghost velocities)"});
 }
 
 template <int D> void Energy<D>::stage(const StageState<D>& state)
@@ -189,7 +194,8 @@ template <int D> void Energy<D>::execute(const SolverView<D>& view)
         row_.push_back(partValue(lastMean_, k));
         row_.push_back(partValue(total_, k));
     }
-    row_.insert(row_.end(), {lastMean_.wall, total_.wall, lastMean_.shift, total_.shift, guardPower, guardQ});
+    row_.insert(row_.end(), {lastMean_.wall, total_.wall, lastMean_.shift, total_.shift, guardPower, guardQ,
+                             lastMean_.enstrophyWall, total_.enstrophyWall});
     file_->write(view.time, row_);
 }
 

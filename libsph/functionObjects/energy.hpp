@@ -39,7 +39,7 @@ template <int D> [[nodiscard]] double viscousPower(const SolverView<D>& view);
 // The time integrals of the stage powers (functionObjects/energyPowers.hpp), accumulated with the
 // RK4 weights: sum over steps and stages of b_s dt P_s.
 struct EnergyIntegrals {
-    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, wall = 0.0, shift = 0.0;
+    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, enstrophyWall = 0.0, wall = 0.0, shift = 0.0;
     std::vector<double> parts;
 
     void add(const StagePowers& p, double weight);
@@ -47,8 +47,10 @@ struct EnergyIntegrals {
 };
 
 // Columns EK EP EC Etotal PNF WNF PV QV Pomega Qomega PN QN QNresidual, then PN_<part> QN_<part>
-// for each numerical energy part of the model, then PN_wall QN_wall PN_shift QN_shift
-// (docs/case-format.md "As implemented"). EK EP EC Etotal at the row's time; the P columns are the
+// for each numerical energy part of the model, then PN_wall QN_wall PN_shift QN_shift PN_guard
+// QN_guard, then Pomega_wall Qomega_wall: the part of Pomega, Qomega from the fluid particles with a
+// wall particle inside their support (docs/case-format.md "As implemented"). EK EP EC Etotal at
+// the row's time; the P columns are the
 // powers averaged over the step that ended at the row's time (sum_s b_s P_s; 0 in the start row);
 // the Q and W columns their time integrals from the start, over every step (not only the rows),
 // exact to the order of the RK4 state (numerics.md section 10); QNresidual = Etotal - Etotal(start) - WNF - QV.

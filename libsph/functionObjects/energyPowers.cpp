@@ -1,6 +1,9 @@
 // Stage powers of the energy balance (functionObjects/energyPowers.hpp).
 #include "functionObjects/energyPowers.hpp"
 
+#include "core/particleSet.hpp"
+#include "kernel/wendlandC2.hpp"
+#include "neighbour/cellList.hpp"
 #include "operators/vorticity.hpp"
 
 #include <cstddef>
@@ -26,6 +29,26 @@ template <int D> double partPower(const StageFields<D>& f, const std::vector<dou
     return sum;
 }
 
+namespace {
+
+// flags[i] = 1 for the fluid particles with a wall particle closer than the kernel support, from
+// the wall side (walls are the fewer); serial, as the sums.
+template <int D>
+void markFluidNearWalls(const ParticleSet<D>& set, const CellList<D>& cells, const WendlandC2<D>& kernel,
+                        std::vector<unsigned char>& flags)
+{
+    flags.assign(set.size(), 0);
+    const double support2 = kernel.supportSquared();
+    for (std::size_t w = 0; w < set.size(); ++w) {
+        if (set.kind[w] == Kind::fluid) continue;
+        cells.forEachNeighbour(w, set.position, [&](std::size_t j, const Vec<D>&, double r2) {
+            if (r2 < support2 && set.kind[j] == Kind::fluid) flags[j] = 1;
+        });
+    }
+}
+
+} // namespace
+
 template <int D> StagePowers EnergyPowers<D>::compute(const StageState<D>& s)
 {
     const StageFields<D>& f = *s.fields;
@@ -42,7 +65,10 @@ template <int D> StagePowers EnergyPowers<D>::compute(const StageState<D>& s)
         if (parts_[k].role == EnergyRole::exchange) p.wall += p.parts[k];
     }
     const Mat<D>* G = nullptr;
-    if (fluid.nu > 0.0 || f.eddyViscosity) G = stageVelocityGradient<D>(f, set.position, *s.cells, *s.kernel, L_, gradient_);
+    if (fluid.nu > 0.0 || f.eddyViscosity) {
+        G = stageVelocityGradient<D>(f, set.position, *s.cells, *s.kernel, L_, gradient_);
+        markFluidNearWalls<D>(set, *s.cells, *s.kernel, nearWall_);
+    }
     for (std::size_t i = 0; i < f.size; ++i) {
         if (f.kind[i] != Kind::fluid) continue;
         const double m = set.mass[i];
@@ -50,7 +76,9 @@ template <int D> StagePowers EnergyPowers<D>::compute(const StageState<D>& s)
         if (f.shiftingVelocity) p.shift -= m * fluid.g.dot(f.shiftingVelocity[i]);
         if (G) {
             const double nu = fluid.nu + (f.eddyViscosity ? f.eddyViscosity[i] : 0.0);
-            p.enstrophy -= fluid.rho0 * nu * curlSquared<D>(G[i]) * f.volume[i];
+            const double power = fluid.rho0 * nu * curlSquared<D>(G[i]) * f.volume[i];
+            p.enstrophy -= power;
+            if (nearWall_[i]) p.enstrophyWall -= power;
         }
     }
     return p;

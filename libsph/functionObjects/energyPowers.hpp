@@ -5,6 +5,8 @@
 //   P_NF    = -sum_i m_i a_tank(t) . u_i
 //   P_shift = -sum_i m_i g . du_i        (particles move with u + du: the potential energy's share of du)
 //   P_omega = -sum_i rho0 (nu + nu_T,i) |curl u_i|^2 V_i    (renormalised curl; nu_T when les is on)
+//   P_omega,wall = the part of P_omega from the fluid particles with a wall particle inside their
+//             support (their curl sees the no-slip ghost velocities; docs/sloshing.md)
 // With these, d(EK + EP + EC)/dt = P_NF + sum_k P_k + P_shift holds exactly for the semi-discrete
 // equations; P_V = sum of the viscous parts, P_wall = sum of the exchange parts (the work of the
 // wall particles' pressure: the exchange parts cancel among fluid particles), and
@@ -21,6 +23,7 @@ struct StagePowers {
     double nonInertial = 0.0;
     double viscous = 0.0;
     double enstrophy = 0.0;
+    double enstrophyWall = 0.0;   // the part of enstrophy from fluid particles next to a wall
     double wall = 0.0;
     double shift = 0.0;
     std::vector<double> parts;   // P_k, one per energy part of the model (all roles)
@@ -38,6 +41,7 @@ private:
     std::vector<Rates<D>> rates_;
     std::vector<EnergyPart> parts_;
     std::vector<Mat<D>> L_, gradient_;
+    std::vector<unsigned char> nearWall_;
 };
 
 // sum_i m_i [u_i . dudt_i + (p_i / rho_i^2) drhodt_i] over fluid particles.

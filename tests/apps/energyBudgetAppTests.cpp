@@ -95,6 +95,7 @@ TEST_CASE("energyBudget: the contract's columns, dE from the dictionaries, summa
     CHECK(readText(file).find("from system/caseSetupDict") != std::string::npos);
     CHECK(r.output.find("dE = rho L H W (A Omega)^2 / 2 = 13.5") != std::string::npos);
     CHECK(r.output.find("QNresidual") != std::string::npos);
+    CHECK(r.output.find("Qomega_wall") != std::string::npos);   // the energy log has the near-wall part
 
     // L H W from system/energyBudgetDict: dE scales with them.
     std::ofstream(c / "system/energyBudgetDict") << "energyBudget { L 0.2; H 0.05; W 2; }\n";

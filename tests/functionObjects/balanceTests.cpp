@@ -199,11 +199,12 @@ public:
         nonInertial += s.weight * p.nonInertial;
         viscous += s.weight * p.viscous;
         enstrophy += s.weight * p.enstrophy;
+        enstrophyWall += s.weight * p.enstrophyWall;
         numerical += s.weight * p.numerical(s.model->energyParts());
         weights += s.weight;
         ++stages;
     }
-    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, numerical = 0.0, weights = 0.0;
+    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, enstrophyWall = 0.0, numerical = 0.0, weights = 0.0;
     int stages = 0;
 
 private:
@@ -261,6 +262,11 @@ TEST_CASE("energy: the .dat file integrates the stage powers with the RK4 weight
     CHECK(col("QV") < 0.0);
     CHECK(col("Qomega") == Approx(log.enstrophy).epsilon(1e-12));
     CHECK(col("Qomega") < 0.0);
+    // the layer's lower rows and its sides are next to walls, the particles in the middle of the
+    // upper half are not
+    CHECK(col("Qomega_wall") == Approx(log.enstrophyWall).epsilon(1e-12));
+    CHECK(col("Qomega_wall") < 0.0);
+    CHECK(col("Qomega_wall") > col("Qomega"));
     CHECK(col("QN") == Approx(log.numerical).epsilon(1e-12));
     CHECK(col("QNresidual") == Approx(t.kinetic + t.potential + t.elastic - e0 - col("WNF") - col("QV")).epsilon(1e-9));
     fs::remove_all(root);
@@ -292,4 +298,34 @@ TEST_CASE("front: the furthest fluid particle, and the furthest with 3 fluid nei
     CHECK(r[1] == 0.7);
     CHECK(r[2] == Approx(9 * dx).epsilon(1e-14));
     fs::remove_all(root);
+}
+
+// One step of a water region in a walled box with velocity u; the RK-weighted stage powers.
+PowerLog oneStepPowers(const std::string& domainMax, const std::string& waterMin, const std::string& waterMax,
+                       const std::string& velocity)
+{
+    auto solver = sphTest::solverFromText<2>(
+        "dimension 2; dx 0.01; domain { min (0 0); max (" + domainMax + "); } walls { layers auto; }"
+        "regions { water { shape box; min (" + waterMin + "); max (" + waterMax + "); velocity (" + velocity + "); } }",
+        "rho0 1000; nu 1e-3; g (0 0); c0 20;", "model deltaSPH;", 1.0, 0.0, [](ParticleSet<2>&) {});
+    PowerLog log;
+    solver.addStageObserver(&log);
+    solver.advance(1.0);
+    return log;
+}
+
+TEST_CASE("energy: Pomega_wall is the part of Pomega from the fluid particles next to a wall", "[functionObjects][energy]")
+{
+    SECTION("a layer three particles thick on the floor: every particle is next to a wall")
+    {
+        const PowerLog log = oneStepPowers("0.2 0.2", "0 0", "0.2 0.03", "\"3*y\" 0");
+        CHECK(log.enstrophy < 0.0);
+        CHECK(log.enstrophyWall == log.enstrophy);
+    }
+    SECTION("a rotating square 0.1 m from every wall (support 0.04 m): none is")
+    {
+        const PowerLog log = oneStepPowers("0.3 0.3", "0.1 0.1", "0.2 0.2", "\"0.15-y\" \"x-0.15\"");
+        CHECK(log.enstrophy < 0.0);
+        CHECK(log.enstrophyWall == 0.0);
+    }
 }
