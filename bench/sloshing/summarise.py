@@ -2,6 +2,11 @@
 """Table of the five-model heave study (bench/sloshing/runModels.sh) as Markdown rows.
 
     /usr/bin/python3 bench/sloshing/summarise.py [WORK]      (WORK: default bench/sloshing/runs)
+    /usr/bin/python3 bench/sloshing/summarise.py --enstrophy [WORK]
+
+With --enstrophy the table is the split of the enstrophy dissipation instead: QV, Qomega, its part
+next to walls Qomega_wall (energyBudget prints it for logs of commit d6892aa and later) and the rest
+Qomega - Qomega_wall, over dE, and the wall part's share.
 
 For each run folder <tutorial>-<model>-N<N>: particles, steps, sphFoam wall time, wall-guard
 corrections and the energy they removed (K - P, = -QN_guard; "?" for a log of a build before the
@@ -12,7 +17,38 @@ import pathlib
 import re
 import sys
 
-work = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent / "runs")
+args = [a for a in sys.argv[1:] if a != "--enstrophy"]
+enstrophy = len(args) < len(sys.argv) - 1
+work = pathlib.Path(args[0] if args else pathlib.Path(__file__).parent / "runs")
+
+
+def enstrophyTable():
+    print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] |")
+    print("|" + " --- |" * 9)
+    for run in sorted(work.glob("*-N*"), key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
+        m = re.match(r"(heaveSloshing[23]D)-(\w+)-N([0-9.]+)$", run.name)
+        if not m:
+            continue
+        tutorial, model, n = m.groups()
+        case = run / "tutorials" / f"{tutorial}-{model}"
+        log = (case / "log.sphFoam").read_text() if (case / "log.sphFoam").exists() else ""
+        budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
+        end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
+        v = {}
+        for key in ("QV", "Qomega", "Qomega_wall"):
+            hit = re.search(rf"^\s+{key}\s+(-?[0-9.eE+-]+)", budget, re.M)
+            v[key] = float(hit[1]) if hit else float("nan")
+        if not end or v["Qomega"] != v["Qomega"]:
+            print(f"| {tutorial} | {model} | {n} | {'did not finish' if not end else 'no budget'} |")
+            continue
+        share = 100 * v["Qomega_wall"] / v["Qomega"] if v["Qomega"] else float("nan")
+        print(f"| {tutorial} | {model} | {n} | {float(end[2]):.0f} | {v['QV']:.3g} | {v['Qomega']:.3g} | {v['Qomega_wall']:.3g} | "
+              f"{share:.1f} % | {v['Qomega'] - v['Qomega_wall']:.3g} |")
+
+
+if enstrophy:
+    enstrophyTable()
+    sys.exit(0)
 print("| tutorial | model | N | particles (fluid + wall) | steps | wall time [s] | guard corrections | guard energy [J] | "
       "WNF/dE | QV/dE | Qomega/dE | EFS/dE | QN/dE | QNres/dE | abs(QN - QNres)/dE | max over the run |")
 print("|" + " --- |" * 16)
