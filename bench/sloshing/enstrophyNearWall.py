@@ -19,7 +19,9 @@ import sys
 
 import h5py
 import numpy as np
-from scipy.spatial import cKDTree
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "etc" / "plot"))
+import sphCase  # noqa: E402
 
 dE = 13.5897   # rho L H W (A Omega)^2 / 2 of tutorials/heaveSloshing2D (docs/sloshing.md)
 
@@ -42,16 +44,8 @@ def enstrophy_parts(path, rho0, nu):
         dx = float(f.attrs["dx"])
     if x.shape[1] != 2:
         raise SystemExit(f"{path}: the script is written for 2D states")
-    h = 2.0 * dx
-    alpha = 7.0 / (4.0 * np.pi * h * h)
     V = m / rho
-    pairs = cKDTree(x).query_pairs(2.0 * h, output_type="ndarray")
-    I = np.concatenate([pairs[:, 0], pairs[:, 1]])
-    J = np.concatenate([pairs[:, 1], pairs[:, 0]])
-    rij = x[I] - x[J]
-    q = np.linalg.norm(rij, axis=1) / h
-    W = alpha * (1.0 - 0.5 * q) ** 4 * (2.0 * q + 1.0)
-    gf = -5.0 * alpha / (h * h) * (1.0 - 0.5 * q) ** 3          # grad_i W_ij = gf r_ij
+    I, J, rij, W, gf = sphCase.kernel_pairs(x, 2.0 * dx)       # grad_i W_ij = gf r_ij
     # no-slip ghost velocity of the wall particles
     wf = ~fluid[I] & fluid[J]
     sumW = np.zeros(len(x))

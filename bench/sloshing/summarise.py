@@ -22,16 +22,22 @@ enstrophy = len(args) < len(sys.argv) - 1
 work = pathlib.Path(args[0] if args else pathlib.Path(__file__).parent / "runs")
 
 
-def enstrophyTable():
-    print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] |")
-    print("|" + " --- |" * 9)
-    for run in sorted(work.glob("*-N*"), key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
+def runs(key=None):
+    """(tutorial, model, N, case folder, log.sphFoam text) of each run folder <tutorial>-<model>-N<N>."""
+    for run in sorted(work.glob("*-N*"), key=key):
         m = re.match(r"(heaveSloshing[23]D)-(\w+)-N([0-9.]+)$", run.name)
         if not m:
             continue
         tutorial, model, n = m.groups()
         case = run / "tutorials" / f"{tutorial}-{model}"
         log = (case / "log.sphFoam").read_text() if (case / "log.sphFoam").exists() else ""
+        yield tutorial, model, n, case, log
+
+
+def enstrophyTable():
+    print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] |")
+    print("|" + " --- |" * 9)
+    for tutorial, model, n, case, log in runs(key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
         budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
         end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
         v = {}
@@ -68,13 +74,7 @@ def largestGap(case, dE):
             worst = max(worst, abs(float(row[columns.index("QN")]) - float(row[columns.index("QNresidual")])))
     return worst / dE
 
-for run in sorted(work.glob("*-N*")):
-    m = re.match(r"(heaveSloshing[23]D)-(\w+)-N([0-9.]+)$", run.name)
-    if not m:
-        continue
-    tutorial, model, n = m.groups()
-    case = run / "tutorials" / f"{tutorial}-{model}"
-    log = (case / "log.sphFoam").read_text() if (case / "log.sphFoam").exists() else ""
+for tutorial, model, n, case, log in runs():
     parts = re.search(r"(\d+) fluid \+ (\d+) wall", log)
     particles = f"{parts[1]} + {parts[2]}" if parts else "?"
     end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)

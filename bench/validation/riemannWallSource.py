@@ -14,16 +14,20 @@ the wall particle's place: the floor, and the side walls in bands of height.
 
 Every written time except 0 is one sample; the table gives the mean over the samples and their
 standard deviation. A negative number is a volume source (density taken out of the fluid).
-Needs numpy, scipy, h5py. The side walls are the wall particles left of x = 0 or right of the
+Needs numpy, scipy, h5py (and etc/plot/sphCase.py). The side walls are the wall particles left of x = 0 or right of the
 fluid's largest x (tutorials/hydrostatic2D: the tank is 0 <= x <= 2).
 """
 import argparse
 import os
 import re
 
+import sys
+
 import h5py
 import numpy as np
-from scipy.spatial import cKDTree
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "etc", "plot"))
+import sphCase  # noqa: E402
 
 
 def van_leer(theta):
@@ -41,15 +45,8 @@ def wall_pair_volume_rates(path, c0, rho0):
         dx = float(f.attrs['dx'])
     if x.shape[1] != 2:
         raise SystemExit(f"{path}: the script is written for 2D states")
-    h = 2.0 * dx                      # hdx = 2 in tutorials/hydrostatic2D
-    alpha = 7.0 / (4.0 * np.pi * h * h)
     V = m / rho
-    pairs = cKDTree(x).query_pairs(2.0 * h, output_type='ndarray')
-    I = np.concatenate([pairs[:, 0], pairs[:, 1]])
-    J = np.concatenate([pairs[:, 1], pairs[:, 0]])
-    rij = x[I] - x[J]
-    r = np.linalg.norm(rij, axis=1)
-    gf = -5.0 * alpha / (h * h) * (1.0 - 0.5 * r / h) ** 3     # grad_i W_ij = gf r_ij
+    I, J, rij, _, gf = sphCase.kernel_pairs(x, 2.0 * dx)      # hdx = 2 in tutorials/hydrostatic2D
     gradWV = (V[J] * gf)[:, None] * rij
     M = np.zeros((len(x), 2, 2))
     S = np.zeros((len(x), 2))

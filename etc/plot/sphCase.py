@@ -57,3 +57,17 @@ def read_reference(path):
     names = rows[0].strip().split(",")
     values = np.array([[float(v) for v in r.strip().split(",")] for r in rows[1:] if r.strip()])
     return names, values
+
+
+def kernel_pairs(x, h):
+    """The ordered pairs (i, j), i != j, closer than the Wendland C2 support 2h, both ways, of the 2D
+    positions x (N x 2), with r_ij = x_i - x_j, W_ij and the gradient factor F (grad_i W_ij = F r_ij),
+    as libsph/kernel/wendlandC2.hpp: W = alpha (1 - q/2)^4 (2q + 1), alpha = 7 / (4 pi h^2)."""
+    from scipy.spatial import cKDTree
+    pairs = cKDTree(x).query_pairs(2.0 * h, output_type="ndarray")
+    i = np.concatenate([pairs[:, 0], pairs[:, 1]])
+    j = np.concatenate([pairs[:, 1], pairs[:, 0]])
+    rij = x[i] - x[j]
+    q = np.linalg.norm(rij, axis=1) / h
+    alpha = 7.0 / (4.0 * np.pi * h * h)
+    return i, j, rij, alpha * (1.0 - 0.5 * q) ** 4 * (2.0 * q + 1.0), -5.0 * alpha / (h * h) * (1.0 - 0.5 * q) ** 3
