@@ -17,7 +17,6 @@ import pathlib
 import re
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "etc" / "plot"))
@@ -34,14 +33,10 @@ def properties(case):
 
 def enstrophy_parts(path, rho0, nu):
     """(near wall, elsewhere, near wall laminar, elsewhere laminar) of P_omega [W] in one state."""
-    with h5py.File(path) as f:
-        x = f["position"][:]
-        rho = f["density"][:]
-        m = f["mass"][:]
-        u = f["velocity"][:]
-        fluid = f["kind"][:] == 0
-        nuT = f["eddyViscosity"][:] if "eddyViscosity" in f else np.zeros(len(x))
-        dx = float(f.attrs["dx"])
+    d = sphCase.read_particles(str(path.parent))
+    x, rho, m, u, fluid = d["position"], d["density"], d["mass"], d["velocity"], d["kind"] == 0
+    nuT = d.get("eddyViscosity", np.zeros(len(x)))
+    dx = float(d["dx"])
     if x.shape[1] != 2:
         raise SystemExit(f"{path}: the script is written for 2D states")
     V = m / rho

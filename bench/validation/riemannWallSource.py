@@ -23,7 +23,6 @@ import re
 
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "etc", "plot"))
@@ -36,13 +35,9 @@ def van_leer(theta):
 
 def wall_pair_volume_rates(path, c0, rho0):
     """(wall x, wall y, d/dt of the fluid volume from each fluid-wall pair) of one state."""
-    with h5py.File(path) as f:
-        x = f['position'][:]
-        rho = f['density'][:]
-        m = f['mass'][:]
-        p = f['pressure'][:]
-        fluid = f['kind'][:] == 0
-        dx = float(f.attrs['dx'])
+    d = sphCase.read_particles(os.path.dirname(path))
+    x, rho, m, p, fluid = d['position'], d['density'], d['mass'], d['pressure'], d['kind'] == 0
+    dx = float(d['dx'])
     if x.shape[1] != 2:
         raise SystemExit(f"{path}: the script is written for 2D states")
     V = m / rho
