@@ -50,8 +50,8 @@ struct EnergyIntegrals {
 // for each numerical energy part of the model, then PN_wall QN_wall PN_shift QN_shift PN_guard
 // QN_guard, then Pomega_wall Qomega_wall: the part of Pomega, Qomega from the fluid particles with a
 // wall particle inside their support (docs/case-format.md "As implemented"). EK EP EC Etotal at
-// the row's time; the P columns are the
-// powers averaged over the step that ended at the row's time (sum_s b_s P_s; 0 in the start row);
+// the row's time; the P columns are the powers averaged over the step that ended at the row's
+// time (sum_s b_s P_s; 0 in the start row);
 // the Q and W columns their time integrals from the start, over every step (not only the rows),
 // exact to the order of the RK4 state (numerics.md section 10); QNresidual = Etotal - Etotal(start) - WNF - QV.
 // The stage integration runs only when the solver calls stage() (the run registers the object).
