@@ -90,7 +90,8 @@ EnergyLog readEnergyLog(const fs::path& root, const std::string& name)
     for (const Segment& s : segments) {
         log.files.push_back(s.file);
         if (s.columns != log.columns)
-            throw Error(s.file.string() + ": columns differ from " + log.files.front().string() + " (a different model, or a log of another sphFoam version?)");
+            throw Error(s.file.string() + ": columns differ from " + log.files.front().string() +
+                        " (a different model, or a log of another sphFoam version?)");
         // Drop rows of earlier segments after this restart; a row at the restart time joins them.
         const double eps = 1e-9 * std::max(1.0, std::abs(s.start));
         while (!log.time.empty() && log.time.back() > s.start + eps) {
