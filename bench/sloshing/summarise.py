@@ -18,7 +18,7 @@ import re
 import sys
 
 args = [a for a in sys.argv[1:] if a != "--enstrophy"]
-enstrophy = len(args) < len(sys.argv) - 1
+enstrophy = "--enstrophy" in sys.argv[1:]
 work = pathlib.Path(args[0] if args else pathlib.Path(__file__).parent / "runs")
 
 
@@ -34,16 +34,22 @@ def runs(key=None):
         yield tutorial, model, n, case, log
 
 
+def summaryValues(budget, keys):
+    """The end values over dE that energyBudget's summary (log.energyBudget text) prints for keys."""
+    values = {}
+    for key in keys:
+        hit = re.search(rf"^\s+{key}\s+(-?[0-9.eE+-]+)", budget, re.M)
+        values[key] = float(hit[1]) if hit else float("nan")
+    return values
+
+
 def enstrophyTable():
     print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] |")
     print("|" + " --- |" * 9)
     for tutorial, model, n, case, log in runs(key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
         budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
         end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
-        v = {}
-        for key in ("QV", "Qomega", "Qomega_wall"):
-            hit = re.search(rf"^\s+{key}\s+(-?[0-9.eE+-]+)", budget, re.M)
-            v[key] = float(hit[1]) if hit else float("nan")
+        v = summaryValues(budget, ("QV", "Qomega", "Qomega_wall"))
         if not end or v["Qomega"] != v["Qomega"]:
             print(f"| {tutorial} | {model} | {n} | {'did not finish' if not end else 'no budget'} |")
             continue
@@ -86,10 +92,7 @@ for tutorial, model, n, case, log in runs():
         print(f"| {tutorial} | {model} | {n} | {particles} | failed | | | {error[-1] if error else 'did not finish'} |")
         continue
     budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
-    values = {}
-    for key in ("WNF", "QV", "Qomega", "EFS", "QN", "QNresidual"):
-        hit = re.search(rf"^\s+{key}\s+(-?[0-9.eE+-]+)", budget, re.M)
-        values[key] = float(hit[1]) if hit else float("nan")
+    values = summaryValues(budget, ("WNF", "QV", "Qomega", "EFS", "QN", "QNresidual"))
     closure = re.search(r"\|QN - QNresidual\| / dE = ([0-9.eE+-]+)", budget)
     dE = re.search(r"dE = .* = ([0-9.eE+-]+) J", budget)
     worst = largestGap(case, float(dE[1]) if dE else None)

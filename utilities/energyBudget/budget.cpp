@@ -43,7 +43,7 @@ Budget computeBudget(const EnergyLog& log, double dE)
     Budget b;
     b.dE = dE;
     b.time = log.time;
-    if (const auto it = log.values.find("Qomega_wall"); it != log.values.end()) b.qomegaWall = it->second;
+    if (const auto it = log.values.find("Qomega_wall"); it != log.values.end()) b.qomegaWall = it->second.back();
     const double e0 = EK[0] + EP[0] + EC[0];
     for (std::size_t k = 0; k < log.time.size(); ++k) {
         const double residual = EK[k] + EP[k] + EC[k] - e0 - WNF[k] - QV[k];
@@ -104,9 +104,9 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
         const double q = b.value(last, c);
         std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%\n", c, q / b.dE, share(q));
         os << line;
-        if (std::string(c) == "Qomega" && !b.qomegaWall.empty()) {
+        if (std::string(c) == "Qomega" && b.qomegaWall) {
             // the particles next to walls: their curl sees the no-slip ghosts (docs/sloshing.md)
-            const double w = b.qomegaWall[last];
+            const double w = *b.qomegaWall;
             std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%  (the part of Qomega next to walls)\n",
                           "Qomega_wall", w / b.dE, share(w));
             os << line;

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ struct Budget {
     std::vector<double> time;
     std::vector<std::vector<double>> rows;   // one per time, budgetColumns() order
     double dE = 0.0;
-    std::vector<double> qomegaWall;          // the log's Qomega_wall, one per time; empty in older logs
+    std::optional<double> qomegaWall;        // the log's Qomega_wall at the last time; none in older logs
 
     [[nodiscard]] double value(std::size_t row, const std::string& column) const;
 };
@@ -27,7 +28,7 @@ struct Budget {
 // dissipation; QNresidual = [EK+EP+EC](t) - [EK+EP+EC](t0) - WNF - QV (EC included: the elastic
 // energy is where impacts put the mechanical energy the diffusive terms then dissipate);
 // EK/dE, EP/dE = changes from t0 over dE; Qtotal = QV + QN. Qomega_wall (the part of Qomega
-// next to walls) is kept beside the rows when the log has it, for the summary.
+// next to walls) at the last time is kept when the log has it, for the summary.
 [[nodiscard]] Budget computeBudget(const EnergyLog& log, double dE);
 
 // postProcessing/energyBudget/<t0>/energyBudget.dat; returns its path.
