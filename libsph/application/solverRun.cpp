@@ -106,6 +106,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     const Vec<D> halfSpacing = Vec<D>::Constant(0.5 * setup.dx);
     setup.guardLo = setupSettings.domainMin - halfSpacing;
     setup.guardHi = setupSettings.domainMax + halfSpacing;
+    setup.wallVelocity = WallVelocityRule<D>{schemes.wallVelocity, setupSettings.domainMin, setupSettings.domainMax};
     setup.up = fluid.g.norm() > 0.0 ? Vec<D>(-fluid.g.normalized()) : Vec<D>::Unit(D - 1);
     {
         const TankKinematics restart{info.tankDisplacement, info.tankVelocity, 0.0};
@@ -123,7 +124,9 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
 
     std::cout << "sphFoam: " << D << "D, model " << modelName << ", " << solver.fluidCount() << " fluid + "
               << solver.particles().size() - solver.fluidCount() << " wall particles, h = " << setup.h
-              << " m, c0 = " << fluid.c0 << " m/s\n"
+              << " m, c0 = " << fluid.c0 << " m/s"
+              << (setupSettings.walls ? std::string(", ") + wallVelocityName(schemes.wallVelocity) + " walls" : "")
+              << "\n"
               << "Starting from time " << start.name << " (step " << info.step << "), endTime " << control.endTime
               << " s, writeInterval " << control.writeInterval << " s\n"
               << std::flush;

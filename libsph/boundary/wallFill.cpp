@@ -31,7 +31,7 @@ std::vector<std::size_t> wallsNearFluid(ParticleSet<D>& set, std::vector<Vec<D>>
 template <int D>
 void fillWalls(ParticleSet<D>& set, std::vector<Vec<D>>& viscousVelocity, const std::vector<std::size_t>& walls,
                const CellList<D>& cells, const WendlandC2<D>& kernel, const FluidProperties<D>& fluid,
-               const Vec<D>& gEff)
+               const Vec<D>& gEff, const WallVelocityRule<D>& wallVelocity)
 {
     const auto n = static_cast<std::ptrdiff_t>(walls.size());
     const double support2 = kernel.supportSquared();
@@ -54,7 +54,7 @@ void fillWalls(ParticleSet<D>& set, std::vector<Vec<D>>& viscousVelocity, const 
             const double p = std::max(0.0, (sumPW + gEff.dot(sumRhoRW)) / sumW);
             set.pressure[w] = p;
             set.density[w] = fluid.density(p);
-            viscousVelocity[w] = -sumUW / sumW;
+            viscousVelocity[w] = wallVelocity.ghost(set.position[w], sumUW / sumW);
         } else {
             set.pressure[w] = 0.0;
             set.density[w] = fluid.rho0;
@@ -68,8 +68,10 @@ template std::vector<std::size_t> wallsNearFluid<2>(ParticleSet<2>&, std::vector
 template std::vector<std::size_t> wallsNearFluid<3>(ParticleSet<3>&, std::vector<Vec<3>>&, const CellList<3>&,
                                                     const FluidProperties<3>&);
 template void fillWalls<2>(ParticleSet<2>&, std::vector<Vec<2>>&, const std::vector<std::size_t>&, const CellList<2>&,
-                           const WendlandC2<2>&, const FluidProperties<2>&, const Vec<2>&);
+                           const WendlandC2<2>&, const FluidProperties<2>&, const Vec<2>&,
+                           const WallVelocityRule<2>&);
 template void fillWalls<3>(ParticleSet<3>&, std::vector<Vec<3>>&, const std::vector<std::size_t>&, const CellList<3>&,
-                           const WendlandC2<3>&, const FluidProperties<3>&, const Vec<3>&);
+                           const WendlandC2<3>&, const FluidProperties<3>&, const Vec<3>&,
+                           const WallVelocityRule<3>&);
 
 } // namespace sph

@@ -1,9 +1,11 @@
 // Wall (dummy) particles filled every stage from the nearby fluid (Adami, Hu, Adams 2012;
 // numerics.md section 8), in the tank frame where walls are at rest:
 // p_w = max(0, [sum_f p_f W_wf + g_eff . sum_f rho_f r_wf W_wf] / sum_f W_wf), rho_w = rho0 + p_w / c0^2,
-// no-slip ghost velocity (viscous term) u_w = -sum_f u_f W_wf / sum_f W_wf; the wall velocity
-// used by continuity and pressure stays 0 (free slip).
+// the ghost velocity of the viscous term from u~ = sum_f u_f W_wf / sum_f W_wf by the wall
+// velocity rule (no-slip -u~, or free-slip, boundary/wallVelocity.hpp); the wall velocity used by
+// continuity and pressure stays 0.
 #pragma once
+#include "boundary/wallVelocity.hpp"
 #include "core/particleSet.hpp"
 #include "kernel/wendlandC2.hpp"
 #include "neighbour/cellList.hpp"
@@ -23,6 +25,6 @@ template <int D>
 template <int D>
 void fillWalls(ParticleSet<D>& set, std::vector<Vec<D>>& viscousVelocity, const std::vector<std::size_t>& walls,
                const CellList<D>& cells, const WendlandC2<D>& kernel, const FluidProperties<D>& fluid,
-               const Vec<D>& gEff);
+               const Vec<D>& gEff, const WallVelocityRule<D>& wallVelocity);
 
 } // namespace sph

@@ -11,7 +11,7 @@ const std::vector<std::string>& modelNames()
 
 const std::vector<std::string>& schemeSettingsKeys()
 {
-    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "deltaStarSPH", "rhodSPH", "les", "shifting", "riemann", "wallGuard"};
+    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "deltaStarSPH", "rhodSPH", "les", "shifting", "riemann", "wallGuard", "wallVelocity"};
     return keys;
 }
 
@@ -22,6 +22,10 @@ SchemeSettings readSchemeSettings(const Dictionary& dict)
     if (dict.found("model")) s.model = dict.getChoice("model", modelNames(), "model");
     s.hdx = dict.getOrDefault<double>("hdx", 2.0);
     if (dict.found("wallGuard")) s.wallGuard = dict.getChoice("wallGuard", {"on", "off"}, "wallGuard setting") == "on";
+    if (dict.found("wallVelocity"))
+        s.wallVelocity = dict.getChoice("wallVelocity", {"noSlip", "freeSlip"}, "wallVelocity setting") == "noSlip"
+                             ? WallVelocity::noSlip
+                             : WallVelocity::freeSlip;
     if (s.hdx < 1.0 || s.hdx > 4.0)
         dict.fail(dict.entry("hdx").line, "'hdx' (h/dx) must lie in [1, 4], found " + std::to_string(s.hdx));
     return s;

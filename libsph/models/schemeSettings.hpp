@@ -2,6 +2,7 @@
 // sub-dictionaries (deltaSPH, les, shifting, riemann) are read by the solver, only for the
 // chosen model.
 #pragma once
+#include "boundary/wallVelocity.hpp"
 #include "dictionary/dictionary.hpp"
 
 #include <string>
@@ -16,6 +17,9 @@ struct SchemeSettings {
     // face of the tank) at the end of a step is put back (mirrored) with its velocity into the
     // wall removed (docs/theory.md).
     bool wallGuard = true;
+    // wallVelocity noSlip|freeSlip: the ghost velocity of the wall particles in the viscous term
+    // and the velocity gradient (boundary/wallVelocity.hpp).
+    WallVelocity wallVelocity = WallVelocity::noSlip;
 };
 
 // The model names of architecture.md, Table I, in that order.

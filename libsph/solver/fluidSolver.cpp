@@ -99,7 +99,7 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
         set_.pressure[i] = fluid.pressure(set_.density[i]);
         viscousVelocity_[i] = set_.velocity[i];
     }
-    fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, fluid, gWall);
+    fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, fluid, gWall, setup_.wallVelocity);
     for (std::size_t i = 0; i < n; ++i) volume_[i] = set_.mass[i] / set_.density[i];
 
     StageFields<D>& f = stageFields_;
@@ -262,7 +262,8 @@ template <int D> void FluidSolver<D>::refreshDerivedFields()
         set_.pressure[i] = setup_.fluid.pressure(set_.density[i]);
         viscousVelocity_[i] = set_.velocity[i];
     }
-    fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, setup_.fluid, setup_.fluid.g - frameAcceleration(time_));
+    fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, setup_.fluid, setup_.fluid.g - frameAcceleration(time_),
+                 setup_.wallVelocity);
 }
 
 template <int D> void FluidSolver<D>::sortById()

@@ -2,6 +2,7 @@
 // frame: neighbour structure (rebuilt every step), wall filling,
 // the model's pre-passes and right-hand side, body force g - a_tank(t), failure checks.
 #pragma once
+#include "boundary/wallVelocity.hpp"
 #include "core/error.hpp"
 #include "models/model.hpp"
 #include "physics/tankMotion.hpp"
@@ -29,6 +30,9 @@ template <int D> struct SolverSetup {
     // its velocity into the wall removed. Off on periodic axes and without walls.
     bool wallGuard = false;
     Vec<D> guardLo = Vec<D>::Zero(), guardHi = Vec<D>::Zero();
+    // The ghost velocity the walls show the viscous term and the velocity gradient (sphSchemes
+    // wallVelocity; faces: the tank's interior).
+    WallVelocityRule<D> wallVelocity;
     // The tank's motion along `up` (nullptr: at rest); a_tank = acceleration * up.
     std::shared_ptr<TankMotion> tank;
     Vec<D> up = Vec<D>::Unit(D - 1);

@@ -77,7 +77,7 @@ Limits stageOneLimits(const sph::FluidSolver<2>& solver, double cfl)
         if (set.kind[i] == Kind::fluid) set.pressure[i] = fluid.pressure(set.density[i]);
     }
     const std::vector<std::size_t> walls = sph::wallsNearFluid<2>(set, viscous, *v.cells, fluid);
-    sph::fillWalls<2>(set, viscous, walls, *v.cells, *v.kernel, fluid, gEff);
+    sph::fillWalls<2>(set, viscous, walls, *v.cells, *v.kernel, fluid, gEff, sph::WallVelocityRule<2>{});   // no-slip (the default)
     std::vector<double> volume, mask;
     sphTest::fillVolumeAndMask(set, volume, mask);
     sph::StageFields<2> f = sphTest::stageFields(set, volume, mask);

@@ -7,6 +7,7 @@
 #include "dictionary/dictionary.hpp"
 #include "functionObjects/energy.hpp"
 #include "models/modelRegistry.hpp"
+#include "models/schemeSettings.hpp"
 #include "physics/tankMotion.hpp"
 #include "setup/initialState.hpp"
 #include "solver/fluidSolver.hpp"
@@ -56,6 +57,7 @@ Closure run(const std::string& schemesText, double endTime, double cfl = 1.0)
                                                      "constant/motionProperties")));
     s.tank = std::make_shared<sph::PrescribedMotion<sph::HeaveMotion>>(heave);
     s.up = Vec<2>(0.0, 1.0);
+    s.wallVelocity = sph::WallVelocityRule<2>{sph::readSchemeSettings(schemes).wallVelocity, setup.domainMin, setup.domainMax};
     auto model = sph::makeModel<2>(schemes, fluid, sph::ModelContext{s.h, s.dx});
     sph::FluidSolver<2> solver(std::move(particles), s, std::move(model), 0.0, 0);
 
@@ -97,6 +99,19 @@ TEST_CASE("energy closure: deltaSPH, explicit and residual Q_N agree", "[energy]
     CHECK(c.workNF > 1.0);
     CHECK(c.explicitQN < 0.0);
     CHECK(c.mismatch() < 2e-3);
+}
+
+TEST_CASE("energy closure: deltaSPH with free-slip walls, explicit and residual Q_N agree", "[energy][closure][walls]")
+{
+    // The wall ghosts of the viscous term change (mirrored, not reversed); Q_V is still the power
+    // of the force the model applies, so the balance closes as with no-slip walls, and the walls
+    // take less: the free-slip Q_V is smaller in magnitude than the no-slip one.
+    const Closure freeSlip = run("model deltaSPH; wallVelocity freeSlip;", 0.15);
+    const Closure noSlip = run("model deltaSPH;", 0.15);
+    CHECK(freeSlip.workNF > 1.0);
+    CHECK(freeSlip.mismatch() < 2e-3);
+    CHECK(freeSlip.viscous < 0.0);
+    CHECK(std::abs(freeSlip.viscous) < std::abs(noSlip.viscous));
 }
 
 TEST_CASE("energy closure: riemannSPH, explicit and residual Q_N agree", "[energy][closure]")
