@@ -1,6 +1,7 @@
 // Shared set-up of the post-processing utilities.
 #include "application/postProcessCase.hpp"
 
+#include "boundary/wallFill.hpp"
 #include "case/overrides.hpp"
 #include "core/error.hpp"
 #include "io/particleFile.hpp"
@@ -25,6 +26,7 @@ template <int D> void readDomain(const Dictionary& setupDict, PostProcessCase& p
         pc.domainMin[a] = s.domainMin[a];
         pc.domainMax[a] = s.domainMax[a];
     }
+    pc.walls = s.walls;
 }
 
 template <int D> void checkReadable(const fs::path& file)
@@ -45,7 +47,9 @@ PostProcessCase openPostProcessCase(const CommandLine& cl)
     Dictionary setup = pc.caseDir.readOptional("system/caseSetupDict");
     applyOverrides(cl.overrides(), {{"sphSchemes", &schemes, schemeSettingsKeys()},
                                     {"caseSetupDict", &setup, setupSettingsKeys()}});
-    pc.hdx = readSchemeSettings(schemes).hdx;
+    const SchemeSettings schemeSettings = readSchemeSettings(schemes);
+    pc.hdx = schemeSettings.hdx;
+    pc.wallVelocity = schemeSettings.wallVelocity;
     pc.times = cl.selectedTimes();
 
     bool first = true;
@@ -74,7 +78,7 @@ PostProcessCase openPostProcessCase(const CommandLine& cl)
 
 template <int D> StageFields<D> SortedParticles<D>::fields() const
 {
-    return particleStageFields<D>(set, volume, fluidMask);
+    return particleStageFields<D>(set, volume, fluidMask, viscousVelocity.data());
 }
 
 template <int D>
@@ -111,7 +115,7 @@ template <int D> SortedParticles<D> sortForNeighbours(const ParticleSet<D>& part
         lo[a] = pc.domainMin[a];
         hi[a] = pc.domainMax[a];
     }
-    SortedParticles<D> s{particles, {}, {}, {}, kernel, CellList<D>(lo, hi, kernel.support(), periodic)};
+    SortedParticles<D> s{particles, {}, {}, {}, {}, kernel, CellList<D>(lo, hi, kernel.support(), periodic)};
     s.cells.wrap(s.set.position);
     s.cells.build(s.set.position);
     s.fileRow = s.cells.permutation();
@@ -122,6 +126,12 @@ template <int D> SortedParticles<D> sortForNeighbours(const ParticleSet<D>& part
         s.volume[i] = s.set.mass[i] / s.set.density[i];
         s.fluidMask[i] = s.set.kind[i] == Kind::fluid ? 1.0 : 0.0;
     }
+    WallVelocityRule<D> rule{pc.wallVelocity, Vec<D>::Zero(), Vec<D>::Zero()};
+    for (int a = 0; a < D; ++a) {
+        rule.faceLo[a] = pc.domainMin[a];
+        rule.faceHi[a] = pc.domainMax[a];
+    }
+    s.viscousVelocity = pc.walls ? wallGhostVelocities<D>(s.set, s.cells, kernel, rule) : s.set.velocity;
     return s;
 }
 

@@ -1,8 +1,9 @@
 // What the post-processing utilities (vorticityField, freeSurfaceExtract) share: the selected
 // time folders, each particles.h5 checked complete before anything is written, h / dx from
 // system/sphSchemes, the periodic axes of system/caseSetupDict, and a cell-sorted copy of a
-// time's particles with the stage arrays the operators read.
+// time's particles with the stage arrays the operators read (walls with the solver's ghost velocity).
 #pragma once
+#include "boundary/wallVelocity.hpp"
 #include "case/caseDirectory.hpp"
 #include "case/commandLine.hpp"
 #include "case/timeFolders.hpp"
@@ -23,6 +24,8 @@ struct PostProcessCase {
     double hdx = 2.0;                // system/sphSchemes (default 2), after -set
     std::array<bool, 3> periodic{};  // system/caseSetupDict (none when absent)
     std::array<double, 3> domainMin{}, domainMax{};
+    bool walls = false;                              // system/caseSetupDict has walls
+    WallVelocity wallVelocity = WallVelocity::noSlip;   // system/sphSchemes, after -set
 };
 
 // Reads the settings and checks every selected <time>/particles.h5 reads completely (all
@@ -36,16 +39,20 @@ template <int D> struct SortedParticles {
     std::vector<std::size_t> fileRow;   // fileRow[k]: row in the file of sorted particle k
     std::vector<double> volume;         // m / rho
     std::vector<double> fluidMask;      // 1 fluid, 0 wall
+    // Fluid: the stored velocity; walls: the ghost velocity the solver's viscous term and velocity
+    // gradient saw (the case's wall velocity rule on the Shepard average of the fluid around).
+    std::vector<Vec<D>> viscousVelocity;
     WendlandC2<D> kernel;
     CellList<D> cells;
 
-    // Stage arrays over `set` (viscousVelocity = the stored velocity, walls included).
+    // Stage arrays over `set`, with the walls' ghost velocity as the viscous velocity.
     [[nodiscard]] StageFields<D> fields() const;
     // `sorted` holds `components` values per sorted particle; returns them in file order.
     [[nodiscard]] std::vector<double> toFileOrder(const std::vector<double>& sorted, int components) const;
 };
 
-// Box: the particles' bounding box, the domain on periodic axes; h = hdx * dx.
+// Box: the particles' bounding box, the domain on periodic axes; h = hdx * dx. The wall ghost
+// velocities are rebuilt as the solver builds them (boundary/wallFill.hpp).
 template <int D>
 [[nodiscard]] SortedParticles<D> sortForNeighbours(const ParticleSet<D>& particles, const PostProcessCase& pc,
                                                    double dx);

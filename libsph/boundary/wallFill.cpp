@@ -63,6 +63,27 @@ void fillWalls(ParticleSet<D>& set, std::vector<Vec<D>>& viscousVelocity, const 
     }
 }
 
+template <int D>
+std::vector<Vec<D>> wallGhostVelocities(const ParticleSet<D>& set, const CellList<D>& cells, const WendlandC2<D>& kernel,
+                                        const WallVelocityRule<D>& wallVelocity)
+{
+    std::vector<Vec<D>> u = set.velocity;
+    const double support2 = kernel.supportSquared();
+    for (std::size_t w = 0; w < set.size(); ++w) {
+        if (set.kind[w] != Kind::wall) continue;
+        double sumW = 0.0;
+        Vec<D> sumUW = Vec<D>::Zero();
+        cells.forEachNeighbour(w, set.position, [&](std::size_t f, const Vec<D>&, double r2) {
+            if (r2 >= support2 || set.kind[f] != Kind::fluid) return;
+            const double W = kernel.value(std::sqrt(r2));
+            sumW += W;
+            sumUW += W * set.velocity[f];
+        });
+        u[w] = sumW > 0.0 ? wallVelocity.ghost(set.position[w], sumUW / sumW) : Vec<D>::Zero();
+    }
+    return u;
+}
+
 template std::vector<std::size_t> wallsNearFluid<2>(ParticleSet<2>&, std::vector<Vec<2>>&, const CellList<2>&,
                                                     const FluidProperties<2>&);
 template std::vector<std::size_t> wallsNearFluid<3>(ParticleSet<3>&, std::vector<Vec<3>>&, const CellList<3>&,
@@ -73,5 +94,9 @@ template void fillWalls<2>(ParticleSet<2>&, std::vector<Vec<2>>&, const std::vec
 template void fillWalls<3>(ParticleSet<3>&, std::vector<Vec<3>>&, const std::vector<std::size_t>&, const CellList<3>&,
                            const WendlandC2<3>&, const FluidProperties<3>&, const Vec<3>&,
                            const WallVelocityRule<3>&);
+template std::vector<Vec<2>> wallGhostVelocities<2>(const ParticleSet<2>&, const CellList<2>&, const WendlandC2<2>&,
+                                                    const WallVelocityRule<2>&);
+template std::vector<Vec<3>> wallGhostVelocities<3>(const ParticleSet<3>&, const CellList<3>&, const WendlandC2<3>&,
+                                                    const WallVelocityRule<3>&);
 
 } // namespace sph

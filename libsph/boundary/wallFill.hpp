@@ -27,4 +27,11 @@ void fillWalls(ParticleSet<D>& set, std::vector<Vec<D>>& viscousVelocity, const 
                const CellList<D>& cells, const WendlandC2<D>& kernel, const FluidProperties<D>& fluid,
                const Vec<D>& gEff, const WallVelocityRule<D>& wallVelocity);
 
+// The ghost velocities alone (post-processing, from a written state: pressure and density as
+// stored): for each wall particle with fluid within the kernel support, the rule applied to the
+// Shepard average of the fluid velocity; the others get 0. Fluid particles get their velocity.
+template <int D>
+[[nodiscard]] std::vector<Vec<D>> wallGhostVelocities(const ParticleSet<D>& set, const CellList<D>& cells,
+                                                      const WendlandC2<D>& kernel, const WallVelocityRule<D>& wallVelocity);
+
 } // namespace sph

@@ -178,3 +178,50 @@ TEST_CASE("vorticityField -help", "[vorticityField]")
     CHECK(r.output.find("-latestTime") != std::string::npos);
     CHECK(r.output.find("0.5 |omega|^2") != std::string::npos);
 }
+
+TEST_CASE("vorticityField: walls enter with the solver's ghost velocity (no-slip shears a flow along the floor, "
+          "free-slip does not)",
+          "[vorticityField]")
+{
+    // u = (0.1, 0) m/s everywhere in a tank, dx = 0.01 m. The renormalised gradient is linear in
+    // u_j - u_i, and the fluid pairs give 0, so omega of the first layer above the floor is
+    // proportional to u_wall - U: no-slip ghosts (-u~ = (-0.1, 0)) give exactly twice what walls at
+    // rest (u = 0, what vorticityField reads without caseSetupDict, and wrote before) give, with
+    // omega_z = -du_x/dy < 0. Free-slip ghosts show (0.1, 0) below the floor, so away from the side
+    // walls (whose ghosts reverse u_x) every particle has omega = 0.
+    const sphTest::SmallCase tank{2, 0.01, "min (0 0); max (0.2 0.2);",
+                                  "shape box; min (0 0); max (0.2 0.1); velocity (0.1 0);", true, "(0 -9.81)"};
+    const fs::path c = sphTest::makeCase(tank, "vortWallRule");
+    auto firstLayer = [&](const std::string& extra) {
+        const auto r = runTool("vorticityField", "-case " + c.string() + extra);
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+        sph::StateInfo info;
+        const auto p = sph::io::readParticleFile<2>(c / "0" / "particles.h5", info);
+        const auto& omega = p.scalarFields.at("vorticity");
+        double nearFloor = 0.0, aboveMax = 0.0;
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.kind[i] != sph::Kind::fluid || p.position[i][0] < 0.05 || p.position[i][0] > 0.15) continue;
+            if (p.position[i][1] < 0.01) {
+                nearFloor += omega[i];
+                ++n;
+            } else if (p.position[i][1] > 0.05) {
+                aboveMax = std::max(aboveMax, std::abs(omega[i]));   // beyond the floor's reach (2h = 4 dx)
+            }
+        }
+        REQUIRE(n > 5);
+        CHECK(aboveMax < 1e-9);
+        return nearFloor / static_cast<double>(n);
+    };
+    const double noSlip = firstLayer("");
+    const double freeSlip = firstLayer(" -set wallVelocity=freeSlip");
+    fs::rename(c / "system" / "caseSetupDict", c / "system" / "caseSetupDict.off");
+    const double atRest = firstLayer("");
+    INFO("first-layer omega_z: no-slip " << noSlip << ", free-slip " << freeSlip << ", walls at rest " << atRest
+                                         << " 1/s");
+    CHECK(atRest < -1.0);
+    CHECK(noSlip == Approx(2.0 * atRest).epsilon(1e-12));
+    CHECK(std::abs(freeSlip) < 1e-9);
+    fs::remove_all(c.parent_path());
+}

@@ -1,6 +1,7 @@
 // vorticityField: for each selected time folder, the vorticity omega = curl u of the fluid
-// particles from the renormalised velocity gradient (walls are neighbours with their stored
-// velocity, 0 in the tank frame; walls get 0), and the enstrophy density 0.5 |omega|^2. Writes
+// particles from the renormalised velocity gradient (walls are neighbours with the ghost velocity
+// the solver gave them, sphSchemes wallVelocity noSlip | freeSlip; walls get 0), and the
+// enstrophy density 0.5 |omega|^2. Writes
 // the datasets `vorticity` (N x 1 in 2D, N x 3 in 3D) and `enstrophy` (N) into <time>/particles.h5
 // and rewrites <time>/particles.vtp (unless -noVTK); one summary line per time.
 #include "application/postProcessCase.hpp"
@@ -74,8 +75,10 @@ int main(int argc, char** argv)
                             "Vorticity omega = curl u (2D: omega_z = du_y/dx - du_x/dy; 3D: the vector) of the fluid\n"
                             "particles from the renormalised velocity gradient, and the enstrophy density 0.5 |omega|^2,\n"
                             "written as datasets 'vorticity' and 'enstrophy' into each selected <time>/particles.h5\n"
-                            "and <time>/particles.vtp. Wall particles are neighbours with their stored velocity\n"
-                            "(at rest in the tank frame) and get 0. h = hdx dx (hdx from system/sphSchemes).",
+                            "and <time>/particles.vtp. Wall particles are neighbours with the ghost velocity the\n"
+                            "solver's viscous term saw (system/sphSchemes wallVelocity: noSlip -u~, freeSlip the\n"
+                            "mirror of u~, u~ the Shepard average of the fluid around) and get 0.\n"
+                            "h = hdx dx (hdx from system/sphSchemes).",
                             {.timeSelection = true, .noVTK = true});
         if (!cl.parse(argc, argv)) return 0;
         const sph::PostProcessCase pc = sph::openPostProcessCase(cl);
