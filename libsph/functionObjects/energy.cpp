@@ -140,7 +140,7 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
                                            "EP = -sum m g.r, EC = sum m c0^2 [ln(rho/rho0) + rho0/rho - 1], Etotal = EK + EP + EC",
                       "powers P (W): RK4-weighted means over the step ending at the row (0 in the start row); W, Q (J): their "
                       "integrals from the start with the RK4 stage weights over every step; dissipations negative",
-                      "PNF = -sum m a_tank.u; PV = sum u.F of the model's viscous term (laminar + eddy, no-slip ghosts); "
+                      "PNF = -sum m a_tank.u; PV = sum u.F of the model's viscous term (laminar + eddy, walls with the ghost velocity of sphSchemes wallVelocity); "
                       "Pomega = -sum rho0 (nu + nuT) |curl u|^2 V (renormalised curl)",
                       "PN = explicit numerical power = sum of the PN_ columns: the model's numerical parts (" +
                           (partNames.empty() ? std::string(" none") : partNames) +
@@ -150,7 +150,7 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
                           "minus the EP its mirrored positions added; per step, over dt)",
                       "QNresidual = Etotal - Etotal(start) - WNF - QV (the same Q_N as the residual of the balance)",
                       "Pomega_wall, Qomega_wall = the part of Pomega, Qomega from the fluid particles with a wall particle "
-                      "inside their support (their curl includes the no-slip ghost velocities)"});
+                      "inside their support (their curl includes the walls' ghost velocities)"});
 }
 
 template <int D> void Energy<D>::stage(const StageState<D>& state)

@@ -14,7 +14,7 @@ template <int D> struct StageFields {
     std::size_t size = 0;
     const Vec<D>* position = nullptr;
     const Vec<D>* velocity = nullptr;         // fluid: u; wall: the wall velocity (0 in the tank frame)
-    const Vec<D>* viscousVelocity = nullptr;  // fluid: u; wall: the no-slip ghost velocity
+    const Vec<D>* viscousVelocity = nullptr;  // fluid: u; wall: the ghost velocity (boundary/wallVelocity.hpp)
     const double* density = nullptr;
     const double* pressure = nullptr;
     const double* volume = nullptr;           // m / rho

@@ -18,7 +18,7 @@ template <int D> Mat<D> inverseOrIdentity(const Mat<D>& M)
 
 // One neighbour pass: M_i and, as asked, the raw sums of the density gradient
 // sum_j (rho_j - rho_i) grad_i W_ij V_j and of the velocity gradient
-// sum_j (u_j - u_i) (grad_i W_ij V_j)^T (walls with their no-slip velocity), then L applied.
+// sum_j (u_j - u_i) (grad_i W_ij V_j)^T (walls with their ghost velocity, boundary/wallVelocity.hpp), then L applied.
 template <int D, bool withDensity, bool withVelocity>
 void renormalisationPass(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                          const WendlandC2<D>& kernel, std::vector<Mat<D>>& L, std::vector<Vec<D>>* densityGradient,

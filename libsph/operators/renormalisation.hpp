@@ -27,7 +27,7 @@ void computeRenormalisedGradient(const StageFields<D>& f, const double* field, c
 
 // L and, in the same neighbour pass, whichever of the renormalised density gradient
 // <grad rho>^L_i and velocity gradient (grad u)_i[a][b] = d u_a / d x_b (numerics.md section 2;
-// walls enter with their no-slip velocity) are asked for (non-null). Walls get zero gradients.
+// walls enter with their ghost velocity) are asked for (non-null). Walls get zero gradients.
 template <int D>
 void computeRenormalisedFields(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                                const WendlandC2<D>& kernel, std::vector<Mat<D>>& L,

@@ -43,7 +43,7 @@ void computeVorticity(const StageFields<D>& f, const std::vector<Vec<D>>& positi
 
 // The renormalised velocity gradient of an RK stage: f.velocityGradient when the model's pre-passes
 // computed it, otherwise computed here into `gradient` (with `L` as work space; walls enter with
-// their no-slip velocity, as for the LES closure). Returns a pointer to f.size gradients.
+// their ghost velocity, as for the LES closure). Returns a pointer to f.size gradients.
 template <int D>
 const Mat<D>* stageVelocityGradient(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
                                     const CellList<D>& cells, const WendlandC2<D>& kernel, std::vector<Mat<D>>& L,

@@ -1,6 +1,7 @@
 // Laminar viscous force, Monaghan-Cleary form (numerics.md section 4):
 // du_i/dt = (rho0 / rho_i) K nu sum_j pi_ij grad_i W_ij V_j, pi_ij = u_ij . r_ij / (r^2 + eta^2),
-// K = 2 (d + 2). Walls enter with their no-slip ghost velocity. Left out of a model when nu = 0.
+// K = 2 (d + 2). Walls enter with their ghost velocity (no-slip or free-slip,
+// boundary/wallVelocity.hpp). Left out of a model when nu = 0.
 #pragma once
 #include "models/energyRole.hpp"
 #include "models/needs.hpp"
