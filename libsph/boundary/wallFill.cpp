@@ -28,33 +28,50 @@ std::vector<std::size_t> wallsNearFluid(ParticleSet<D>& set, std::vector<Vec<D>>
     return near;
 }
 
+namespace {
+
+// The kernel-weighted sums over the fluid within the support of wall particle w that the Adami
+// filling and the ghost velocity are made of.
+template <int D> struct FluidSums {
+    double W = 0.0, pW = 0.0;
+    Vec<D> rhoRW = Vec<D>::Zero(), uW = Vec<D>::Zero();
+};
+
+template <int D>
+FluidSums<D> fluidSums(const ParticleSet<D>& set, const CellList<D>& cells, const WendlandC2<D>& kernel, std::size_t w)
+{
+    const double support2 = kernel.supportSquared();
+    FluidSums<D> s;
+    cells.forEachNeighbour(w, set.position, [&](std::size_t f, const Vec<D>& rwf, double r2) {
+        if (r2 >= support2 || set.kind[f] != Kind::fluid) return;
+        const double W = kernel.value(std::sqrt(r2));
+        s.W += W;
+        s.pW += set.pressure[f] * W;
+        s.rhoRW += (set.density[f] * W) * rwf;
+        s.uW += W * set.velocity[f];
+    });
+    return s;
+}
+
+} // namespace
+
 template <int D>
 void fillWalls(ParticleSet<D>& set, std::vector<Vec<D>>& viscousVelocity, const std::vector<std::size_t>& walls,
                const CellList<D>& cells, const WendlandC2<D>& kernel, const FluidProperties<D>& fluid,
                const Vec<D>& gEff, const WallVelocityRule<D>& wallVelocity)
 {
     const auto n = static_cast<std::ptrdiff_t>(walls.size());
-    const double support2 = kernel.supportSquared();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const std::size_t w = walls[static_cast<std::size_t>(k)];
-        double sumW = 0.0, sumPW = 0.0;
-        Vec<D> sumRhoRW = Vec<D>::Zero(), sumUW = Vec<D>::Zero();
-        cells.forEachNeighbour(w, set.position, [&](std::size_t f, const Vec<D>& rwf, double r2) {
-            if (r2 >= support2 || set.kind[f] != Kind::fluid) return;
-            const double W = kernel.value(std::sqrt(r2));
-            sumW += W;
-            sumPW += set.pressure[f] * W;
-            sumRhoRW += (set.density[f] * W) * rwf;
-            sumUW += W * set.velocity[f];
-        });
-        if (sumW > 0.0) {
+        const FluidSums<D> s = fluidSums(set, cells, kernel, w);
+        if (s.W > 0.0) {
             // No tension at walls: a free-surface liquid cannot pull on a wall, and a negative
             // wall pressure would hold particles against (or inside) it.
-            const double p = std::max(0.0, (sumPW + gEff.dot(sumRhoRW)) / sumW);
+            const double p = std::max(0.0, (s.pW + gEff.dot(s.rhoRW)) / s.W);
             set.pressure[w] = p;
             set.density[w] = fluid.density(p);
-            viscousVelocity[w] = wallVelocity.ghost(set.position[w], sumUW / sumW);
+            viscousVelocity[w] = wallVelocity.ghost(set.position[w], s.uW / s.W);
         } else {
             set.pressure[w] = 0.0;
             set.density[w] = fluid.rho0;
@@ -68,18 +85,10 @@ std::vector<Vec<D>> wallGhostVelocities(const ParticleSet<D>& set, const CellLis
                                         const WallVelocityRule<D>& wallVelocity)
 {
     std::vector<Vec<D>> u = set.velocity;
-    const double support2 = kernel.supportSquared();
     for (std::size_t w = 0; w < set.size(); ++w) {
         if (set.kind[w] != Kind::wall) continue;
-        double sumW = 0.0;
-        Vec<D> sumUW = Vec<D>::Zero();
-        cells.forEachNeighbour(w, set.position, [&](std::size_t f, const Vec<D>&, double r2) {
-            if (r2 >= support2 || set.kind[f] != Kind::fluid) return;
-            const double W = kernel.value(std::sqrt(r2));
-            sumW += W;
-            sumUW += W * set.velocity[f];
-        });
-        u[w] = sumW > 0.0 ? wallVelocity.ghost(set.position[w], sumUW / sumW) : Vec<D>::Zero();
+        const FluidSums<D> s = fluidSums(set, cells, kernel, w);
+        u[w] = s.W > 0.0 ? wallVelocity.ghost(set.position[w], s.uW / s.W) : Vec<D>::Zero();
     }
     return u;
 }

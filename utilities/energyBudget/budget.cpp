@@ -105,7 +105,7 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
         std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%\n", c, q / b.dE, share(q));
         os << line;
         if (std::string(c) == "Qomega" && b.qomegaWall) {
-            // the particles next to walls: their curl sees the no-slip ghosts (docs/sloshing.md)
+            // the particles next to walls: their curl sees the walls' ghost velocities (docs/sloshing.md)
             const double w = *b.qomegaWall;
             std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%  (the part of Qomega next to walls)\n",
                           "Qomega_wall", w / b.dE, share(w));
