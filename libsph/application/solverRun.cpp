@@ -1,6 +1,8 @@
 // sphFoam's run control (case-format.md; issue "sphFoam": run control, failure handling).
 #include "application/solverRun.hpp"
 
+#include "time/timeStep.hpp"
+
 #include "application/stopSignals.hpp"
 #include "case/caseDirectory.hpp"
 #include "case/caseLock.hpp"
@@ -21,6 +23,7 @@
 #include "setup/setupSettings.hpp"
 #include "solver/controlSettings.hpp"
 #include "solver/fluidSolver.hpp"
+#include "time/timeStep.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -128,8 +131,13 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
               << (setupSettings.walls ? std::string(", ") + wallVelocityName(schemes.wallVelocity) + " walls" : "")
               << "\n"
               << "Starting from time " << start.name << " (step " << info.step << "), endTime " << control.endTime
-              << " s, writeInterval " << control.writeInterval << " s\n"
-              << std::flush;
+              << " s, writeInterval " << control.writeInterval << " s\n";
+    if (const double rate = solver.model().constants().diffusionRate; rate > 0.0) {
+        const double longest = diffusionTimeStep(rate);
+        std::cout << "The model's numerical diffusion limits the step to " << longest << " s ("
+                  << longest * fluid.c0 / setup.h << " h/c0)\n";
+    }
+    std::cout << std::flush;
 
     // The tank's motion, logged every step (postProcessing/tankMotion/<startTime>/tankMotion.dat).
     std::optional<DatFile> tankLog;

@@ -43,6 +43,9 @@ public:
         double diffusivityScale2 = 0.0;     // (Cdelta l)^2 of delta_i (Needs::adaptiveDiffusivity)
         double diffusivityMax = 0.0;        // delta_i <= this [m^2/s] when > 0
         ShiftingSettings shifting;          // Needs::shifting
+        // Largest decay rate of the model's explicit numerical diffusion [1/s] (0: none), for the
+        // time step's diffusion limit (time/timeStep.hpp): the Riemann terms.
+        double diffusionRate = 0.0;
     };
     [[nodiscard]] const Constants& constants() const { return constants_; }
     Constants& constants() { return constants_; }

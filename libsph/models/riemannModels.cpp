@@ -9,6 +9,7 @@
 #include "terms/continuity.hpp"
 #include "terms/pressureGradient.hpp"
 #include "terms/riemannFluxes.hpp"
+#include "time/diffusionStability.hpp"
 
 namespace sph {
 
@@ -21,9 +22,16 @@ std::unique_ptr<ModelBase<D>> compose(const std::string& name, const Dictionary&
 {
     const RiemannDensityDiffusion<D, Limiter> thetaRho(fluid.rho0, fluid.c0);
     const RiemannVelocityDiffusion<D, Limiter> thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0));
-    if (name == "riemannSPH")
-        return withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, thetaRho, ConservativePressureGradient<D>{},
-                                thetaU);
+    // Theta^rho is the diffusion c0 (rho_i / rho0) sum_j (rho_j - rho_i) |grad W| V_j (the limited
+    // jump of a lattice's fastest mode is the whole jump): its fastest lattice mode decays at
+    // latticeDiffusionNumber c0 / h, which RK4 at CFL 1 does not damp in 3D (docs/theory.md).
+    const double diffusionRate = latticeDiffusionNumber<D>(WendlandC2<D>(c.h), c.dx) * fluid.c0 / c.h;
+    if (name == "riemannSPH") {
+        auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, thetaRho,
+                                      ConservativePressureGradient<D>{}, thetaU);
+        model->constants().diffusionRate = diffusionRate;
+        return model;
+    }
     // rhodSPH: as deltaStarSPH with the Riemann terms in place of the adaptive delta diffusion;
     // `rhodSPH { pressureGradient hybridEnergyConsistent | hybrid; }` as deltaStarSPH's (default
     // hybridEnergyConsistent: with the seed's form as written the still tank does not stay still).
@@ -38,6 +46,7 @@ std::unique_ptr<ModelBase<D>> compose(const std::string& name, const Dictionary&
     auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{}, thetaRho,
                                   HybridPressureGradient<D>(energyConsistent), thetaU, AleMomentum<D>(fluid.rho0));
     model->constants().shifting = readShiftingSettings(schemes);
+    model->constants().diffusionRate = diffusionRate;
     return model;
 }
 

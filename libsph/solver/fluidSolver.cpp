@@ -144,7 +144,9 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     double aMax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
         if (set_.kind[i] == Kind::fluid) aMax = std::max(aMax, rates_.dudt[i].norm());
-    const TimeStepLimits limits{setup_.cfl, setup_.h, setup_.fluid.c0, std::max(setup_.fluid.nu + preparation_.maxEddyViscosity(), preparation_.maxDiffusivity())};
+    const TimeStepLimits limits{setup_.cfl, setup_.h, setup_.fluid.c0,
+                                std::max(setup_.fluid.nu + preparation_.maxEddyViscosity(), preparation_.maxDiffusivity()),
+                                model_->constants().diffusionRate};
     const double stable = stableTimeStep(limits, uMax, aMax);
     const double rest = targetTime - t0;
     const bool lands = rest <= stable * (1.0 + 1e-12);

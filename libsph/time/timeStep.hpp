@@ -1,6 +1,9 @@
 // The time-step limits of numerics.md section 9: acoustic CFL h/(c0 + Umax), viscous
-// 0.125 h^2/nu, body force 0.25 sqrt(h/|a|max).
+// 0.125 h^2/nu, body force 0.25 sqrt(h/|a|max), and the model's explicit numerical diffusion
+// 0.9 * 2.785 / rate (RK4's real-axis limit with a 10 % margin; time/diffusionStability.hpp).
 #pragma once
+#include "time/rungeKutta4.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +15,17 @@ struct TimeStepLimits {
     double h = 0.0;
     double c0 = 0.0;
     double nu = 0.0;   // kinematic viscosity (+ max eddy viscosity when present)
+    double diffusionRate = 0.0;   // largest decay rate of the model's numerical diffusion [1/s], 0: none
 };
+
+// The margin below RK4's real-axis limit that the diffusion limit keeps.
+inline constexpr double diffusionSafety = 0.9;
+
+// The longest step RK4 takes stably with a diffusion whose fastest mode decays at rate [1/s].
+[[nodiscard]] inline double diffusionTimeStep(double rate)
+{
+    return rate > 0.0 ? diffusionSafety * rk4::realStabilityLimit / rate : std::numeric_limits<double>::infinity();
+}
 
 [[nodiscard]] inline double stableTimeStep(const TimeStepLimits& l, double uMax, double aMax)
 {
@@ -20,7 +33,7 @@ struct TimeStepLimits {
     const double acoustic = l.cfl * l.h / (l.c0 + uMax);
     const double viscous = l.nu > 0.0 ? 0.125 * l.h * l.h / l.nu : inf;
     const double force = aMax > 0.0 ? 0.25 * std::sqrt(l.h / aMax) : inf;
-    return std::min({acoustic, viscous, force});
+    return std::min({acoustic, viscous, force, diffusionTimeStep(l.diffusionRate)});
 }
 
 } // namespace sph

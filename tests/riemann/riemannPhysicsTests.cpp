@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -278,6 +279,79 @@ TEST_CASE("model riemannSPH / rhodSPH from system/sphSchemes run a few steps in 
         CHECK(solver.time() > 0.0);
         CHECK(fastest(solver.particles()) < 0.5);
     }
+}
+
+namespace {
+
+// Largest |rho / rho0 - 1| over the fluid.
+template <int D> double densityExcess(const sph::ParticleSet<D>& p)
+{
+    double e = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::fluid) e = std::max(e, std::abs(p.density[i] / 1000.0 - 1.0));
+    return e;
+}
+
+// A periodic box of fluid at rest with a 0.5 % density perturbation, `steps` steps at CFL 1;
+// withLimit false sets the model's diffusion rate to 0 (no diffusion limit on the step). Returns the
+// largest density excess at the end, or infinity when the run stops on a non-physical state.
+template <int D> double perturbedBox(const std::string& model, bool withLimit, int steps, double cfl = 1.0)
+{
+    CaseText c;
+    c.setup = D == 2 ? "dimension 2; dx 0.1; domain { min (0 0); max (1.6 1.6); } periodic (x y);"
+                       "regions { all { shape box; min (0 0); max (1.6 1.6); } }"
+                     : "dimension 3; dx 0.1; domain { min (0 0 0); max (1 1 1); } periodic (x y z);"
+                       "regions { all { shape box; min (0 0 0); max (1 1 1); } }";
+    c.physical = D == 2 ? "rho0 1000; nu 1e-6; g (0 0); c0 10;" : "rho0 1000; nu 1e-6; g (0 0 0); c0 10;";
+    c.schemes = "model " + model + "; hdx 2;";
+    auto perturb = [](sph::ParticleSet<D>& p) {
+        std::mt19937 rng(7u);
+        std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+        for (std::size_t i = 0; i < p.size(); ++i) p.density[i] = 1000.0 * (1.0 + 0.005 * uniform(rng));
+    };
+    auto noLimit = [withLimit](sph::ModelBase<D>& m) {
+        if (!withLimit) m.constants().diffusionRate = 0.0;
+    };
+    auto solver = sphTest::solverFromText<D>(c.setup, c.physical, c.schemes, cfl, 0.0, perturb, {}, noLimit);
+    try {
+        for (int step = 0; step < steps; ++step) (void)solver.advance(1e9);
+    } catch (const sph::SolverFailure&) {
+        return std::numeric_limits<double>::infinity();
+    }
+    return densityExcess(solver.particles());
+}
+
+} // namespace
+
+// The Riemann density diffusion is c0 (rho_i/rho0) sum_j (rho_j - rho_i) |grad W| V_j; its fastest
+// lattice mode decays at 3.10 c0/h in 3D and 2.52 c0/h in 2D (h = 2 dx), beyond RK4's 2.785 at
+// CFL 1 in 3D. Without the step's diffusion limit the heave tank in 3D stopped on a negative
+// density within 35 steps (docs/theory.md, "Stability of the Riemann diffusion").
+TEST_CASE("riemannSPH and rhodSPH in 3D at CFL 1: the diffusion limit keeps a perturbed periodic box stable",
+          "[riemann][physics][timeStep]")
+{
+    for (const char* model : {"riemannSPH", "rhodSPH"}) {
+        const double with = perturbedBox<3>(model, true, 30);
+        const double without = perturbedBox<3>(model, false, 30);
+        std::printf("[riemann 3D stability] %s: largest |rho/rho0 - 1| after 30 steps %.3e with the limit, %.3e without "
+                    "(0.005 at the start)\n",
+                    model, with, without);
+        CHECK(with < 0.005);       // damped
+        CHECK(without > 0.05);     // the fastest mode grows (or the run stops)
+    }
+}
+
+TEST_CASE("riemannSPH in 2D: stable at CFL 1 without the limit, and at CFL 1.4 only with it", "[riemann][physics][timeStep]")
+{
+    const double cfl1 = perturbedBox<2>("riemannSPH", false, 100);
+    const double with = perturbedBox<2>("riemannSPH", true, 100, 1.4);
+    const double without = perturbedBox<2>("riemannSPH", false, 100, 1.4);
+    std::printf("[riemann 2D stability] largest |rho/rho0 - 1| after 100 steps: CFL 1 %.3e; CFL 1.4 %.3e with the "
+                "limit, %.3e without\n",
+                cfl1, with, without);
+    CHECK(cfl1 < 0.005);
+    CHECK(with < 0.005);
+    CHECK(without > 0.05);
 }
 
 TEST_CASE("a bad riemann entry is one clear message naming the file and the valid choices", "[riemann][settings]")

@@ -5,6 +5,7 @@
 #include "setup/initialState.hpp"
 #include "solver/fluidSolver.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -13,11 +14,13 @@ namespace sphTest {
 
 // What sphFoam's run does (solverRun.cpp): settings from the dictionaries, caseSetup's initial
 // state, the model of sphSchemes, the domain box (walls + one spacing, exactly the domain on
-// periodic axes), starting at `time`, step 0. `edit` may change the initial particles.
+// periodic axes), starting at `time`, step 0. `edit` may change the initial particles, and
+// `editModel` the model's constants.
 template <int D, class Edit>
 sph::FluidSolver<D> solverFromText(const std::string& setupText, const std::string& physicalText,
                                    const std::string& schemesText, double cfl, double time, Edit&& edit,
-                                   std::shared_ptr<sph::TankMotion> tank = {})
+                                   std::shared_ptr<sph::TankMotion> tank = {},
+                                   const std::function<void(sph::ModelBase<D>&)>& editModel = {})
 {
     const auto setup = sph::readSetupSettings<D>(sph::parseDictionary(setupText, "system/caseSetupDict"));
     const auto fluid =
@@ -45,6 +48,7 @@ sph::FluidSolver<D> solverFromText(const std::string& setupText, const std::stri
     s.tank = std::move(tank);
     if (fluid.g.norm() > 0.0) s.up = -fluid.g.normalized();
     auto model = sph::makeModel<D>(schemes, fluid, sph::ModelContext{s.h, s.dx});
+    if (editModel) editModel(*model);
     return sph::FluidSolver<D>(std::move(particles), s, std::move(model), time, 0);
 }
 
