@@ -1,8 +1,6 @@
 // sphFoam's run control (case-format.md; issue "sphFoam": run control, failure handling).
 #include "application/solverRun.hpp"
 
-#include "time/timeStep.hpp"
-
 #include "application/stopSignals.hpp"
 #include "case/caseDirectory.hpp"
 #include "case/caseLock.hpp"
