@@ -108,6 +108,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     setup.guardLo = setupSettings.domainMin - halfSpacing;
     setup.guardHi = setupSettings.domainMax + halfSpacing;
     setup.wallVelocity = WallVelocityRule<D>{schemes.wallVelocity, setupSettings.domainMin, setupSettings.domainMax};
+    setup.freeSurfaceEveryStage = schemes.freeSurfaceEveryStage;
     setup.up = fluid.g.norm() > 0.0 ? Vec<D>(-fluid.g.normalized()) : Vec<D>::Unit(D - 1);
     {
         const TankKinematics restart{info.tankDisplacement, info.tankVelocity, 0.0};

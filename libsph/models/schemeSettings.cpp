@@ -11,7 +11,7 @@ const std::vector<std::string>& modelNames()
 
 const std::vector<std::string>& schemeSettingsKeys()
 {
-    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "deltaStarSPH", "rhodSPH", "les", "shifting", "riemann", "wallGuard", "wallVelocity"};
+    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "deltaStarSPH", "rhodSPH", "les", "shifting", "riemann", "wallGuard", "wallVelocity", "freeSurfaceUpdate"};
     return keys;
 }
 
@@ -26,6 +26,9 @@ SchemeSettings readSchemeSettings(const Dictionary& dict)
         s.wallVelocity = dict.getChoice("wallVelocity", {"noSlip", "freeSlip"}, "wallVelocity setting") == "noSlip"
                              ? WallVelocity::noSlip
                              : WallVelocity::freeSlip;
+    if (dict.found("freeSurfaceUpdate"))
+        s.freeSurfaceEveryStage =
+            dict.getChoice("freeSurfaceUpdate", {"step", "stage"}, "freeSurfaceUpdate setting") == "stage";
     if (s.hdx < 1.0 || s.hdx > 4.0)
         dict.fail(dict.entry("hdx").line, "'hdx' (h/dx) must lie in [1, 4], found " + std::to_string(s.hdx));
     return s;

@@ -20,6 +20,10 @@ struct SchemeSettings {
     // wallVelocity noSlip|freeSlip: the ghost velocity of the wall particles in the viscous term
     // and the velocity gradient (boundary/wallVelocity.hpp).
     WallVelocity wallVelocity = WallVelocity::noSlip;
+    // freeSurfaceUpdate step|stage: the free-surface detection (flags, normals, the hybrid
+    // gradient's inner particles) once per time step, at its first RK stage, or at every stage
+    // (docs/theory.md, "Free-surface flags and the order in time").
+    bool freeSurfaceEveryStage = false;
 };
 
 // The model names of architecture.md, Table I, in that order.

@@ -104,7 +104,10 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
 
     StageFields<D>& f = stageFields_;
     f = particleStageFields<D>(set_, volume_, fluidMask_, viscousVelocity_.data());
-    preparation_.prepare(*model_, set_, cells_, kernel_, setup_.dx, f);
+    // The free surface is detected at the step's first stage and kept for the others (unless asked
+    // for at every stage): its flags are discrete, and a switch between the stages of one step
+    // costs RK4 its order (docs/theory.md, "Free-surface flags and the order in time").
+    preparation_.prepare(*model_, set_, cells_, kernel_, setup_.dx, f, stage == 0 || setup_.freeSurfaceEveryStage);
     model_->rates(f, set_.position, cells_, kernel_, rates_);
     // The force on the fluid from the walls and gravity (a coupled tank reacts to it), then the
     // body force g - a_tank of this stage.

@@ -33,6 +33,9 @@ template <int D> struct SolverSetup {
     // The ghost velocity the walls show the viscous term and the velocity gradient (sphSchemes
     // wallVelocity; faces: the tank's interior).
     WallVelocityRule<D> wallVelocity;
+    // The free-surface detection at every RK stage instead of once per step (sphSchemes
+    // freeSurfaceUpdate stage).
+    bool freeSurfaceEveryStage = false;
     // The tank's motion along `up` (nullptr: at rest); a_tank = acceleration * up.
     std::shared_ptr<TankMotion> tank;
     Vec<D> up = Vec<D>::Unit(D - 1);

@@ -32,7 +32,7 @@ double scaledStrainRate(const ParticleSet<D>& set, const std::vector<Mat<D>>& ve
 
 template <int D>
 void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set, const CellList<D>& cells,
-                                  const WendlandC2<D>& kernel, double dx, StageFields<D>& f)
+                                  const WendlandC2<D>& kernel, double dx, StageFields<D>& f, bool detectSurface)
 {
     const std::size_t n = set.size();
     const Needs needs = model.needs();
@@ -63,12 +63,14 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         f.diffusivity = diffusivity_.data();
     }
     if (wantSurface) {
-        detectFreeSurface<D>(f, set.position, cells, kernel, renormalisation_, freeSurface_);
-        std::vector<double>& flag = set.scalarFields["freeSurface"];
-        flag.resize(n);
-        for (std::size_t i = 0; i < n; ++i) flag[i] = freeSurface_.surface[i];
-        set.vectorFields["normal"] = freeSurface_.normal;
-        renormalisedPressure_ = freeSurface_.inner;   // inner already requires Gamma >= 0.95
+        if (detectSurface || freeSurface_.surface.size() != n) {
+            detectFreeSurface<D>(f, set.position, cells, kernel, renormalisation_, freeSurface_);
+            std::vector<double>& flag = set.scalarFields["freeSurface"];
+            flag.resize(n);
+            for (std::size_t i = 0; i < n; ++i) flag[i] = freeSurface_.surface[i];
+            set.vectorFields["normal"] = freeSurface_.normal;
+            renormalisedPressure_ = freeSurface_.inner;   // inner already requires Gamma >= 0.95
+        }
         f.renormalisedPressure = renormalisedPressure_.data();
     }
     if (has(needs, Needs::shifting)) {

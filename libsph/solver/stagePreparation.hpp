@@ -14,9 +14,11 @@ template <int D> class StagePreparation {
 public:
     // Fills the work arrays `needs` asks for and points `f` at them. Output fields
     // (eddyViscosity, freeSurface, normal, shiftingVelocity) are kept in the particle set, so
-    // they follow its reordering and are written with it.
+    // they follow its reordering and are written with it. detectSurface false keeps the
+    // free-surface fields of the previous call (the same particles in the same order: the
+    // later stages of one step).
     void prepare(const ModelBase<D>& model, ParticleSet<D>& set, const CellList<D>& cells,
-                 const WendlandC2<D>& kernel, double dx, StageFields<D>& f);
+                 const WendlandC2<D>& kernel, double dx, StageFields<D>& f, bool detectSurface = true);
 
     [[nodiscard]] double maxEddyViscosity() const { return maxEddyViscosity_; }
     // The largest adaptive density diffusivity delta_i (0 without it): an explicit diffusion too.

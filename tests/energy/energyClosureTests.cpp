@@ -58,6 +58,7 @@ Closure run(const std::string& schemesText, double endTime, double cfl = 1.0)
     s.tank = std::make_shared<sph::PrescribedMotion<sph::HeaveMotion>>(heave);
     s.up = Vec<2>(0.0, 1.0);
     s.wallVelocity = sph::WallVelocityRule<2>{sph::readSchemeSettings(schemes).wallVelocity, setup.domainMin, setup.domainMax};
+    s.freeSurfaceEveryStage = sph::readSchemeSettings(schemes).freeSurfaceEveryStage;
     auto model = sph::makeModel<2>(schemes, fluid, sph::ModelContext{s.h, s.dx});
     sph::FluidSolver<2> solver(std::move(particles), s, std::move(model), 0.0, 0);
 
@@ -125,22 +126,42 @@ TEST_CASE("energy closure: deltaStarSPH and rhodSPH, explicit and residual Q_N a
 {
     // deltaStarSPH: with delta_i capped at 0.1 h c0 (deltaMax) its step is the acoustic one, as
     // deltaSPH's, no longer cut by the diffusive limit; the residual left is then RK4 error at the
-    // impact near t = 0.08 s, which falls with the step. Measured since the shift fades out at the
-    // walls (docs/theory.md, "Shifting at a wall"): 1.17 % at CFL 1, 0.77 % at 0.5 (the impact
-    // differs between the two), 0.099 % at 0.25, 0.049 % at 0.125. (Before: 0.61 % at CFL 1.)
+    // impact near t = 0.08 s, which falls with the step. Measured with the free surface detected
+    // once per step: 0.66 % at CFL 1, 4e-6 at 0.25 (at every stage, as before c. 2026-12-14: 1.17 %
+    // and 0.099 %).
     const Closure starCoarse = run("model deltaStarSPH;", 0.15, 1.0);
     const Closure starFine = run("model deltaStarSPH;", 0.15, 0.25);
     INFO("deltaStarSPH |QN - QNres| / WNF at CFL 1 and 0.25: " << starCoarse.mismatch() << ", " << starFine.mismatch());
     CHECK(starCoarse.mismatch() < 2e-2);
     CHECK(starFine.mismatch() < 2e-3);
     CHECK(starFine.mismatch() < 0.25 * starCoarse.mismatch());
-    // rhodSPH at CFL 1 leaves 1.1 % (measured): its residual is mostly RK4 error, which CFL 0.5
-    // takes to 0.2 % (0.25 % measured at dx = 0.004 over 0.3 s).
+    // rhodSPH at CFL 1 leaves 0.50 % (measured; 1.1 % with the free surface detected at every
+    // stage): RK4 error, which CFL 0.5 takes to 1.2e-4 (0.2 % at every stage).
     const Closure coarse = run("model rhodSPH;", 0.15, 1.0);
     const Closure fine = run("model rhodSPH;", 0.15, 0.5);
     CHECK(coarse.mismatch() < 3e-2);
     CHECK(fine.mismatch() < 5e-3);
     CHECK(fine.mismatch() < 0.5 * coarse.mismatch());
+}
+
+TEST_CASE("energy closure: the free surface detected once per step restores RK4's order (deltaStarSPH, rhodSPH)",
+          "[energy][closure][freeSurface]")
+{
+    for (const char* model : {"deltaStarSPH", "rhodSPH"}) {
+        const std::string once = std::string("model ") + model + ";";
+        const std::string every = once + " freeSurfaceUpdate stage;";
+        const double onceCoarse = run(once, 0.15, 0.5).mismatch(), onceFine = run(once, 0.15, 0.25).mismatch();
+        const double everyCoarse = run(every, 0.15, 0.5).mismatch(), everyFine = run(every, 0.15, 0.25).mismatch();
+        std::printf("[closure order] %s |QN - QNres| / WNF at CFL 0.5 / 0.25: once per step %.3g / %.3g (ratio %.3g), "
+                    "every stage %.3g / %.3g (ratio %.3g)\n",
+                    model, onceCoarse, onceFine, onceCoarse / onceFine, everyCoarse, everyFine, everyCoarse / everyFine);
+        // Measured: once per step 1.05e-4 / 4.0e-6 (deltaStarSPH), 1.17e-4 / 5.5e-6 (rhodSPH), ratios
+        // 26 and 21 (RK4: 16); every stage 8.0e-3 / 9.8e-4 and 5.5e-4 / 9.7e-5, ratios 8.2 and 5.6.
+        INFO(model);
+        CHECK(onceCoarse / onceFine > 12.0);
+        CHECK(onceFine < 2e-5);
+        CHECK(onceFine < 0.1 * everyFine);
+    }
 }
 
 TEST_CASE("energy closure: standardSPH, the residual is the time-integration error and shrinks with dt",

@@ -45,6 +45,7 @@ sph::FluidSolver<D> solverFromText(const std::string& setupText, const std::stri
     s.guardLo = setup.domainMin - sph::Vec<D>::Constant(0.5 * setup.dx);   // as solverRun.cpp
     s.guardHi = setup.domainMax + sph::Vec<D>::Constant(0.5 * setup.dx);
     s.wallVelocity = sph::WallVelocityRule<D>{sph::readSchemeSettings(schemes).wallVelocity, setup.domainMin, setup.domainMax};
+    s.freeSurfaceEveryStage = sph::readSchemeSettings(schemes).freeSurfaceEveryStage;
     s.tank = std::move(tank);
     if (fluid.g.norm() > 0.0) s.up = -fluid.g.normalized();
     auto model = sph::makeModel<D>(schemes, fluid, sph::ModelContext{s.h, s.dx});
