@@ -1,6 +1,7 @@
 // The per-particle fields a model needs before its pair loop, computed once per RK stage and
 // only when asked for (architecture.md): renormalisation matrix and gradients (one fused
-// pass), free-surface detection, eddy viscosity and adaptive diffusivity, shifting velocity.
+// pass), free-surface detection (by default at a step's first stage only), eddy viscosity and
+// adaptive diffusivity, shifting velocity.
 #pragma once
 #include "core/particleSet.hpp"
 #include "models/model.hpp"
