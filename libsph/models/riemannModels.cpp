@@ -22,16 +22,9 @@ std::unique_ptr<ModelBase<D>> compose(const std::string& name, const Dictionary&
 {
     const RiemannDensityDiffusion<D, Limiter> thetaRho(fluid.rho0, fluid.c0);
     const RiemannVelocityDiffusion<D, Limiter> thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0));
-    // Theta^rho is the diffusion c0 (rho_i / rho0) sum_j (rho_j - rho_i) |grad W| V_j (the limited
-    // jump of a lattice's fastest mode is the whole jump): its fastest lattice mode decays at
-    // latticeDiffusionNumber c0 / h, which RK4 at CFL 1 does not damp in 3D (docs/theory.md).
-    const double diffusionRate = latticeDiffusionNumber<D>(WendlandC2<D>(c.h), c.dx) * fluid.c0 / c.h;
-    if (name == "riemannSPH") {
-        auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, thetaRho,
-                                      ConservativePressureGradient<D>{}, thetaU);
-        model->constants().diffusionRate = diffusionRate;
-        return model;
-    }
+    if (name == "riemannSPH")
+        return withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, thetaRho, ConservativePressureGradient<D>{},
+                                thetaU);
     // rhodSPH: as deltaStarSPH with the Riemann terms in place of the adaptive delta diffusion;
     // `rhodSPH { pressureGradient hybridEnergyConsistent | hybrid; }` as deltaStarSPH's (default
     // hybridEnergyConsistent: with the seed's form as written the still tank does not stay still).
@@ -46,7 +39,6 @@ std::unique_ptr<ModelBase<D>> compose(const std::string& name, const Dictionary&
     auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{}, thetaRho,
                                   HybridPressureGradient<D>(energyConsistent), thetaU, AleMomentum<D>(fluid.rho0));
     model->constants().shifting = readShiftingSettings(schemes);
-    model->constants().diffusionRate = diffusionRate;
     return model;
 }
 
@@ -58,13 +50,18 @@ std::unique_ptr<ModelBase<D>> makeRiemannModel(const std::string& name, const Di
                                                const ModelContext& c)
 {
     const RiemannSettings riemann = readRiemannSettings(schemes);
+    std::unique_ptr<ModelBase<D>> model;
     switch (riemann.limiter) {
-    case RiemannLimiter::none: return compose<D, NoReconstruction>(name, schemes, fluid, les, c, riemann);
-    case RiemannLimiter::minmod: return compose<D, MinmodLimiter>(name, schemes, fluid, les, c, riemann);
-    case RiemannLimiter::vanLeer: return compose<D, VanLeerLimiter>(name, schemes, fluid, les, c, riemann);
-    case RiemannLimiter::vanAlbada: return compose<D, VanAlbadaLimiter>(name, schemes, fluid, les, c, riemann);
+    case RiemannLimiter::none: model = compose<D, NoReconstruction>(name, schemes, fluid, les, c, riemann); break;
+    case RiemannLimiter::minmod: model = compose<D, MinmodLimiter>(name, schemes, fluid, les, c, riemann); break;
+    case RiemannLimiter::vanLeer: model = compose<D, VanLeerLimiter>(name, schemes, fluid, les, c, riemann); break;
+    case RiemannLimiter::vanAlbada: model = compose<D, VanAlbadaLimiter>(name, schemes, fluid, les, c, riemann); break;
     }
-    return nullptr;
+    // Theta^rho is the diffusion c0 (rho_i / rho0) sum_j (rho_j - rho_i) |grad W| V_j (the limited
+    // jump of a lattice's fastest mode is the whole jump): its fastest lattice mode decays at
+    // latticeDiffusionNumber c0 / h, which RK4 at CFL 1 does not damp in 3D (docs/theory.md).
+    if (model) model->constants().diffusionRate = latticeDiffusionNumber<D>(WendlandC2<D>(c.h), c.dx) * fluid.c0 / c.h;
+    return model;
 }
 
 template std::unique_ptr<ModelBase<2>> makeRiemannModel<2>(const std::string&, const Dictionary&,

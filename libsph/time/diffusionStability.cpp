@@ -1,6 +1,8 @@
 // The largest decay rate of an SPH diffusion on a lattice (time/diffusionStability.hpp).
 #include "time/diffusionStability.hpp"
 
+#include "setup/lattice.hpp"
+
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -22,24 +24,27 @@ template <int D> struct LatticeSum {
     }
 };
 
+// One lattice axis with the coordinates i * step for i = first, ..., last.
+AxisLattice evenAxis(int first, int last, double step)
+{
+    AxisLattice axis;
+    for (int i = first; i <= last; ++i) axis.coordinates.push_back(i * step);
+    return axis;
+}
+
 template <int D> LatticeSum<D> latticeSum(const WendlandC2<D>& kernel, double dx)
 {
     LatticeSum<D> sum;
     const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
-    std::array<int, D> index;
-    index.fill(-reach);
-    for (;;) {
-        Vec<D> r;
-        for (int a = 0; a < D; ++a) r[a] = index[a] * dx;
+    std::array<AxisLattice, D> axes;
+    axes.fill(evenAxis(-reach, reach, dx));
+    forEachLatticeNode<D>(axes, [&](const Vec<D>& r, bool) {
         const double distance = r.norm();
         if (distance > 0.0 && distance < kernel.support()) {
             sum.offsets.push_back(r);
             sum.weights.push_back(std::abs(kernel.derivative(distance)) * std::pow(dx, D));
         }
-        int a = 0;
-        while (a < D && ++index[a] > reach) index[a++] = -reach;
-        if (a == D) break;
-    }
+    });
     return sum;
 }
 
@@ -54,18 +59,14 @@ template <int D> double latticeDiffusionNumber(const WendlandC2<D>& kernel, doub
     const double spacing = std::numbers::pi / dx / (points - 1);
     Vec<D> best = Vec<D>::Zero();
     double bestValue = 0.0;
-    std::array<int, D> index{};
-    for (;;) {
-        Vec<D> k;
-        for (int a = 0; a < D; ++a) k[a] = index[a] * spacing;
+    std::array<AxisLattice, D> axes;
+    axes.fill(evenAxis(0, points - 1, spacing));
+    forEachLatticeNode<D>(axes, [&](const Vec<D>& k, bool) {
         if (const double s = sum.at(k); s > bestValue) {
             bestValue = s;
             best = k;
         }
-        int a = 0;
-        while (a < D && ++index[a] >= points) index[a++] = 0;
-        if (a == D) break;
-    }
+    });
     for (double step = spacing; step > 1e-9 * spacing;) {
         bool moved = false;
         for (int a = 0; a < D && !moved; ++a)
