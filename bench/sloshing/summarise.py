@@ -3,10 +3,14 @@
 
     /usr/bin/python3 bench/sloshing/summarise.py [WORK]      (WORK: default bench/sloshing/runs)
     /usr/bin/python3 bench/sloshing/summarise.py --enstrophy [WORK]
+    /usr/bin/python3 bench/sloshing/summarise.py --csv [WORK]   (rows for plotConvergence.py)
 
 With --enstrophy the table is the split of the enstrophy dissipation instead: QV, Qomega, its part
 next to walls Qomega_wall (energyBudget prints it for logs of commit d6892aa and later) and the rest
 Qomega - Qomega_wall, over dE, and the wall part's share.
+
+With --csv the rows are comma-separated values with the header CSV_COLUMNS, one per finished run,
+the format of docs/sloshing/convergence.csv (bench/sloshing/plotConvergence.py draws it).
 
 For each run folder <tutorial>-<model>-N<N>: particles, steps, sphFoam wall time, wall-guard
 corrections and the energy they removed (K - P, = -QN_guard; "?" for a log of a build before the
@@ -17,8 +21,11 @@ import pathlib
 import re
 import sys
 
-args = [a for a in sys.argv[1:] if a != "--enstrophy"]
+args = [a for a in sys.argv[1:] if a not in ("--enstrophy", "--csv")]
 enstrophy = "--enstrophy" in sys.argv[1:]
+csv = "--csv" in sys.argv[1:]
+CSV_COLUMNS = ("tutorial,model,N,endTime,fluid,wall,steps,wallTime,WNF,QV,Qomega,Qomega_wall,EFS,QN,"
+               "QNresidual,Qtotal,gap,source")
 work = pathlib.Path(args[0] if args else pathlib.Path(__file__).parent / "runs")
 
 
@@ -58,8 +65,28 @@ def enstrophyTable():
               f"{share:.1f} % | {v['Qomega'] - v['Qomega_wall']:.3g} |")
 
 
+def csvTable():
+    """One CSV row per finished run (values over dE; wallTime in s; source: the WORK folder)."""
+    print(CSV_COLUMNS)
+    keys = ("WNF", "QV", "Qomega", "Qomega_wall", "EFS", "QN", "QNresidual", "Qtotal")
+    for tutorial, model, n, case, log in runs():
+        parts = re.search(r"(\d+) fluid \+ (\d+) wall", log)
+        end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
+        budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
+        span = re.search(r"from t = \S+ to (\S+) s", budget)
+        closure = re.search(r"\|QN - QNresidual\| / dE = ([0-9.eE+-]+)", budget)
+        if not (parts and end and span and closure):
+            continue
+        v = summaryValues(budget, keys)
+        print(",".join([tutorial, model, n, span[1], parts[1], parts[2], end[1], f"{float(end[2]):.0f}"]
+                       + [f"{v[k]:.4g}" for k in keys] + [f"{float(closure[1]):.3g}", str(work)]))
+
+
 if enstrophy:
     enstrophyTable()
+    sys.exit(0)
+if csv:
+    csvTable()
     sys.exit(0)
 print("| tutorial | model | N | particles (fluid + wall) | steps | wall time [s] | guard corrections | guard energy [J] | "
       "WNF/dE | QV/dE | Qomega/dE | EFS/dE | QN/dE | QNres/dE | abs(QN - QNres)/dE | max over the run |")

@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""Convergence of the heave budget with resolution, per model, from summarise.py --csv rows.
+
+    /usr/bin/python3 bench/sloshing/plotConvergence.py OUT.png CSV [CSV ...]
+
+Three panels over the 2D runs of the CSV files (rows of one endTime; the first file's endTime is
+taken when they differ): Qtotal/dE against N = H/dx, the enstrophy dissipation away from the walls
+(Qomega - Qomega_wall)/dE against N, and Qtotal/dE against the sphFoam wall time. A run whose
+closure gap |QN - QNresidual| exceeds 5 % of |Qtotal| is drawn hollow: its budget is not a
+measurement at that time step. A later row of the same model and N replaces an earlier one."""
+import csv
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+if len(sys.argv) < 3:
+    sys.exit(__doc__)
+out = pathlib.Path(sys.argv[1])
+rows = {}
+endTime = None
+for name in sys.argv[2:]:
+    with open(name, newline="") as f:
+        for row in csv.DictReader(f):
+            if row["tutorial"] != "heaveSloshing2D":
+                continue
+            endTime = endTime or row["endTime"]
+            if row["endTime"] == endTime:
+                rows[(row["model"], float(row["N"]))] = row
+if not rows:
+    sys.exit(f"no 2D rows in {' '.join(sys.argv[2:])}")
+
+order = ["standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"]
+models = sorted({m for m, _ in rows}, key=lambda m: order.index(m) if m in order else len(order))
+fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+for k, model in enumerate(models):
+    colour = f"C{k}"
+    runs = sorted((n, r) for (m, n), r in rows.items() if m == model)
+    value = lambda r, key: float(r[key])  # noqa: E731
+    n = [n for n, _ in runs]
+    qtotal = [value(r, "Qtotal") for _, r in runs]
+    bulk = [value(r, "Qomega") - value(r, "Qomega_wall") for _, r in runs]
+    time = [value(r, "wallTime") for _, r in runs]
+    closed = [abs(value(r, "gap")) <= 0.05 * abs(value(r, "Qtotal")) for _, r in runs]
+    for ax, x, y in ((axes[0], n, qtotal), (axes[1], n, bulk), (axes[2], time, qtotal)):
+        ax.plot(x, y, "-", color=colour, label=model)
+        for xi, yi, c in zip(x, y, closed):
+            ax.plot(xi, yi, "o", color=colour, markerfacecolor=colour if c else "none")
+for ax in axes:
+    ax.set_xscale("log")
+    ax.grid(True, which="both", alpha=0.3)
+axes[0].set(xlabel="N = H/dx", ylabel="Qtotal / dE", title=f"total dissipation, t = 0 to {endTime} s")
+axes[1].set(xlabel="N = H/dx", ylabel="(Qomega - Qomega_wall) / dE",
+            title="enstrophy dissipation away from the walls")
+axes[2].set(xlabel="sphFoam wall time [s] (one thread)", ylabel="Qtotal / dE", title="against run time")
+for ax in axes[:2]:
+    ax.set_xticks(sorted({n for _, n in rows}))
+    ax.set_xticklabels([f"{n:g}" for n in sorted({n for _, n in rows})])
+axes[0].legend(fontsize=8)
+fig.text(0.5, 0.005, "hollow: closure gap |QN - QNresidual| above 5 % of |Qtotal|", ha="center", fontsize=8)
+fig.tight_layout(rect=(0, 0.03, 1, 1))
+out.parent.mkdir(parents=True, exist_ok=True)
+fig.savefig(out, dpi=110)
+print(f"Wrote {out}")
