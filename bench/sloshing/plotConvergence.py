@@ -7,12 +7,14 @@ Three panels over the 2D runs of the CSV files (rows of one endTime; the first f
 taken when they differ): Qtotal/dE against N = H/dx, the enstrophy dissipation away from the walls
 (Qomega - Qomega_wall)/dE against N, and Qtotal/dE against the sphFoam wall time. A run whose
 closure gap |QN - QNresidual| exceeds 5 % of |Qtotal| is drawn hollow: its budget is not a
-measurement at that time step. A later row of the same model and N replaces an earlier one."""
+measurement at that time step. A later row of the same model and N replaces an earlier one.
+Also prints the drawn values as a Markdown table (Qtotal/dE; away-from-wall Qomega/dE; wall time)."""
 import csv
 import pathlib
 import sys
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -55,13 +57,27 @@ for ax in axes:
 axes[0].set(xlabel="N = H/dx", ylabel="Qtotal / dE", title=f"total dissipation, t = 0 to {endTime} s")
 axes[1].set(xlabel="N = H/dx", ylabel="(Qomega - Qomega_wall) / dE",
             title="enstrophy dissipation away from the walls")
-axes[2].set(xlabel="sphFoam wall time [s] (one thread)", ylabel="Qtotal / dE", title="against run time")
+axes[2].set(xlabel="sphFoam wall time [s]", ylabel="Qtotal / dE", title="against run time")
 for ax in axes[:2]:
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xticks(sorted({n for _, n in rows}))
     ax.set_xticklabels([f"{n:g}" for n in sorted({n for _, n in rows})])
 axes[0].legend(fontsize=8)
 fig.text(0.5, 0.005, "hollow: closure gap |QN - QNresidual| above 5 % of |Qtotal|", ha="center", fontsize=8)
 fig.tight_layout(rect=(0, 0.03, 1, 1))
+resolutions = sorted({n for _, n in rows})
+print("| model | " + " | ".join(f"N = {n:g}: Qtotal/dE; Qomega - Qomega_wall [dE]; wall time [s]" for n in resolutions) + " |")
+print("|" + " --- |" * (len(resolutions) + 1))
+for model in models:
+    cells = []
+    for n in resolutions:
+        r = rows.get((model, n))
+        if r is None:
+            cells.append("-")
+            continue
+        mark = "" if abs(float(r["gap"])) <= 0.05 * abs(float(r["Qtotal"])) else " (gap " + r["gap"] + ")"
+        cells.append(f"{float(r['Qtotal']):.3g}{mark}; {float(r['Qomega']) - float(r['Qomega_wall']):.2g}; {r['wallTime']}")
+    print(f"| {model} | " + " | ".join(cells) + " |")
 out.parent.mkdir(parents=True, exist_ok=True)
 fig.savefig(out, dpi=110)
 print(f"Wrote {out}")
