@@ -41,12 +41,11 @@ fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
 for k, model in enumerate(models):
     colour = f"C{k}"
     runs = sorted((n, r) for (m, n), r in rows.items() if m == model)
-    value = lambda r, key: float(r[key])  # noqa: E731
     n = [n for n, _ in runs]
-    qtotal = [value(r, "Qtotal") for _, r in runs]
-    bulk = [value(r, "Qomega") - value(r, "Qomega_wall") for _, r in runs]
-    time = [value(r, "wallTime") for _, r in runs]
-    closed = [abs(value(r, "gap")) <= 0.05 * abs(value(r, "Qtotal")) for _, r in runs]
+    qtotal = [float(r["Qtotal"]) for _, r in runs]
+    bulk = [float(r["Qomega"]) - float(r["Qomega_wall"]) for _, r in runs]
+    time = [float(r["wallTime"]) for _, r in runs]
+    closed = [abs(float(r["gap"])) <= 0.05 * abs(float(r["Qtotal"])) for _, r in runs]
     for ax, x, y in ((axes[0], n, qtotal), (axes[1], n, bulk), (axes[2], time, qtotal)):
         ax.plot(x, y, "-", color=colour, label=model)
         for xi, yi, c in zip(x, y, closed):

@@ -41,6 +41,12 @@ def runs(key=None):
         yield tutorial, model, n, case, log
 
 
+def budgetText(case):
+    """The case's log.energyBudget ("" if energyBudget did not run)."""
+    path = case / "log.energyBudget"
+    return path.read_text() if path.exists() else ""
+
+
 def summaryValues(budget, keys):
     """The end values over dE that energyBudget's summary (log.energyBudget text) prints for keys."""
     values = {}
@@ -54,7 +60,7 @@ def enstrophyTable():
     print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] |")
     print("|" + " --- |" * 9)
     for tutorial, model, n, case, log in runs(key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
-        budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
+        budget = budgetText(case)
         end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
         v = summaryValues(budget, ("QV", "Qomega", "Qomega_wall"))
         if not end or v["Qomega"] != v["Qomega"]:
@@ -72,7 +78,7 @@ def csvTable():
     for tutorial, model, n, case, log in runs():
         parts = re.search(r"(\d+) fluid \+ (\d+) wall", log)
         end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
-        budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
+        budget = budgetText(case)
         span = re.search(r"from t = \S+ to (\S+) s", budget)
         closure = re.search(r"\|QN - QNresidual\| / dE = ([0-9.eE+-]+)", budget)
         if not (parts and end and span and closure):
@@ -118,7 +124,7 @@ for tutorial, model, n, case, log in runs():
         error = [l for l in log.splitlines() if "error" in l]
         print(f"| {tutorial} | {model} | {n} | {particles} | failed | | | {error[-1] if error else 'did not finish'} |")
         continue
-    budget = (case / "log.energyBudget").read_text() if (case / "log.energyBudget").exists() else ""
+    budget = budgetText(case)
     values = summaryValues(budget, ("WNF", "QV", "Qomega", "EFS", "QN", "QNresidual"))
     closure = re.search(r"\|QN - QNresidual\| / dE = ([0-9.eE+-]+)", budget)
     dE = re.search(r"dE = .* = ([0-9.eE+-]+) J", budget)
