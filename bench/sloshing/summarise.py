@@ -16,7 +16,13 @@ For each run folder <tutorial>-<model>-N<N>: particles, steps, sphFoam wall time
 corrections and the energy they removed (K - P, = -QN_guard; "?" for a log of a build before the
 potential part was booked), and the energyBudget end values over dE (WNF, QV, Qomega, EFS, QN explicit,
 QN residual, |QN - QNresidual| at the end and its largest value over the run, from
-postProcessing/energy/0/energy.dat); a run that did not finish gets its error line."""
+postProcessing/energy/<t0>/energy.dat); a run that did not finish gets its error line.
+
+A run continued in segments (stopped by a signal, then `startFrom latestTime`) is added up over
+its logs log.sphFoam and log.sphFoam.<k>: steps, wall time and guard corrections are summed over
+the segments from step 0 to the end. A stop line of a build before the stop line named its wall
+time has its segment's time estimated from the segment's last progress line (steps over the
+particle-steps rate); the table marks such a wall time with "~"."""
 import pathlib
 import re
 import sys
@@ -37,8 +43,71 @@ def runs(key=None):
             continue
         tutorial, model, n = m.groups()
         case = run / "tutorials" / f"{tutorial}-{model}"
-        log = (case / "log.sphFoam").read_text() if (case / "log.sphFoam").exists() else ""
-        yield tutorial, model, n, case, log
+        yield tutorial, model, n, case, solverRun(case)
+
+
+def segments(case):
+    """The sphFoam runs in the case's logs, one dict each (start step, end step, wall time, ...),
+    by start step; a segment found in two logs (a log joined by hand) is taken once."""
+    found = {}
+    for path in sorted(case.glob("log.sphFoam*")):
+        for text in re.split(r"^(?=sphFoam: \dD, model )", path.read_text(), flags=re.M):
+            start = re.search(r"^Starting from time \S+ \(step (\d+)\)", text, re.M)
+            if not start:
+                continue
+            seg = {"start": int(start[1]), "text": text, "finished": False, "estimated": False,
+                   "end": None, "wall": None}
+            end = re.search(r"^End: (\d+) steps in ([0-9.]+) s", text, re.M)
+            stop = re.search(r"stopped by \S+ at time \S+ \(step (\d+)(?:, \d+ steps in ([0-9.]+) s wall time)?\)", text)
+            if end:
+                seg.update(finished=True, end=seg["start"] + int(end[1]), wall=float(end[2]))
+            elif stop:
+                seg["end"] = int(stop[1])
+                if stop[2]:
+                    seg["wall"] = float(stop[2])
+                else:   # older build: the last progress line's rate gives the time to its step
+                    fluid = re.search(r"(\d+) fluid \+", text)
+                    last = re.findall(r"step (\d+) .* ([0-9.eE+]+) particle-steps/s", text)
+                    if fluid and last:
+                        seg["wall"] = (int(last[-1][0]) - seg["start"]) * int(fluid[1]) / float(last[-1][1])
+                        seg["estimated"] = True
+            if seg["start"] not in found or (seg["end"] or -1) > (found[seg["start"]]["end"] or -1):
+                found[seg["start"]] = seg
+    return [found[k] for k in sorted(found)]
+
+
+def solverRun(case):
+    """The whole sphFoam run of a case, its segments added up: a dict with the first segment's
+    header text ("" without a log), finished, steps, wall (None if unknown), estimated (a segment's
+    wall time is an estimate), guard corrections and energy (None if a segment's is unknown)."""
+    segs = segments(case)
+    run = {"text": segs[0]["text"] if segs else "", "last": segs[-1]["text"] if segs else "",
+           "finished": False, "steps": 0, "wall": 0.0, "estimated": False, "guard": 0, "guardEnergy": 0.0}
+    step = 0
+    for seg in segs:
+        if seg["start"] != step or seg["end"] is None:   # not a continuation of the chain so far
+            break
+        run["steps"] = seg["end"]
+        run["wall"] = None if run["wall"] is None or seg["wall"] is None else run["wall"] + seg["wall"]
+        run["estimated"] = run["estimated"] or seg["estimated"]
+        guard = re.search(r"Wall guard: (\d+) corrections", seg["text"])
+        removed = re.search(r"energy removed ([0-9.eE+-]+) J = -QN_guard", seg["text"])
+        # no guard line: the guard never acted, unless an older build's stop did not print it
+        counted = guard or seg["finished"] or re.search(r"stopped by \S+ at time \S+ \(step \d+, ", seg["text"])
+        run["guard"] = None if run["guard"] is None or not counted else run["guard"] + (int(guard[1]) if guard else 0)
+        booked = removed or not guard   # an older build counted corrections without their energy
+        run["guardEnergy"] = (None if run["guardEnergy"] is None or not counted or not booked
+                              else run["guardEnergy"] + (float(removed[1]) if removed else 0.0))
+        run["finished"] = seg["finished"]
+        step = seg["end"]
+        if seg["finished"]:
+            break
+    return run
+
+
+def wallText(run):
+    """The run's wall time in s for the tables ("~" marks an estimate, "?" unknown)."""
+    return "?" if run["wall"] is None else ("~" if run["estimated"] else "") + f"{run['wall']:.0f}"
 
 
 def budgetText(case):
@@ -59,15 +128,14 @@ def summaryValues(budget, keys):
 def enstrophyTable():
     print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] |")
     print("|" + " --- |" * 9)
-    for tutorial, model, n, case, log in runs(key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
+    for tutorial, model, n, case, run in runs(key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
         budget = budgetText(case)
-        end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
         v = summaryValues(budget, ("QV", "Qomega", "Qomega_wall"))
-        if not end or v["Qomega"] != v["Qomega"]:
-            print(f"| {tutorial} | {model} | {n} | {'did not finish' if not end else 'no budget'} |")
+        if not run["finished"] or v["Qomega"] != v["Qomega"]:
+            print(f"| {tutorial} | {model} | {n} | {'did not finish' if not run['finished'] else 'no budget'} |")
             continue
         share = 100 * v["Qomega_wall"] / v["Qomega"] if v["Qomega"] else float("nan")
-        print(f"| {tutorial} | {model} | {n} | {float(end[2]):.0f} | {v['QV']:.3g} | {v['Qomega']:.3g} | {v['Qomega_wall']:.3g} | "
+        print(f"| {tutorial} | {model} | {n} | {wallText(run)} | {v['QV']:.3g} | {v['Qomega']:.3g} | {v['Qomega_wall']:.3g} | "
               f"{share:.1f} % | {v['Qomega'] - v['Qomega_wall']:.3g} |")
 
 
@@ -75,16 +143,15 @@ def csvTable():
     """One CSV row per finished run (values over dE; wallTime in s; source: the WORK folder)."""
     print(CSV_COLUMNS)
     keys = ("WNF", "QV", "Qomega", "Qomega_wall", "EFS", "QN", "QNresidual", "Qtotal")
-    for tutorial, model, n, case, log in runs():
-        parts = re.search(r"(\d+) fluid \+ (\d+) wall", log)
-        end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
+    for tutorial, model, n, case, run in runs():
+        parts = re.search(r"(\d+) fluid \+ (\d+) wall", run["text"])
         budget = budgetText(case)
         span = re.search(r"from t = \S+ to (\S+) s", budget)
         closure = re.search(r"\|QN - QNresidual\| / dE = ([0-9.eE+-]+)", budget)
-        if not (parts and end and span and closure):
+        if not (parts and run["finished"] and run["wall"] is not None and span and closure):
             continue
         v = summaryValues(budget, keys)
-        print(",".join([tutorial, model, n, span[1], parts[1], parts[2], end[1], f"{float(end[2]):.0f}"]
+        print(",".join([tutorial, model, n, span[1], parts[1], parts[2], str(run["steps"]), f"{run['wall']:.0f}"]
                        + [f"{v[k]:.4g}" for k in keys] + [f"{float(closure[1]):.3g}", str(work)]))
 
 
@@ -100,36 +167,51 @@ print("|" + " --- |" * 16)
 
 
 def largestGap(case, dE):
-    """max |QN - QNresidual| / dE over the rows of the energy object's file (None without it)."""
-    files = sorted(case.glob("postProcessing/energy/*/energy.dat"))
-    if not files or not dE:
+    """max |QN - QNresidual| / dE over the rows of the energy object's files (None without them).
+    A continued run has one file per segment, each integrating from 0 at its start: as energyBudget
+    does, a segment's values go on from the earlier segment's row at its start time."""
+    folders = sorted(case.glob("postProcessing/energy/*/energy.dat"), key=lambda f: float(f.parent.name))
+    if not folders or not dE:
         return None
-    columns, worst = None, 0.0
-    for line in files[0].read_text().splitlines():
-        if line.startswith("# time"):
-            columns = line.split()[1:]
-        elif line and not line.startswith("#") and columns:
-            row = line.split()
-            worst = max(worst, abs(float(row[columns.index("QN")]) - float(row[columns.index("QNresidual")])))
-    return worst / dE
+    joined = []   # (time, QN - QNresidual), the segments joined
+    for path in folders:
+        columns, rows = None, []
+        for line in path.read_text().splitlines():
+            if line.startswith("# time"):
+                columns = line.split()[1:]
+            elif line and not line.startswith("#") and columns:
+                row = line.split()
+                rows.append((float(row[0]), float(row[columns.index("QN")]) - float(row[columns.index("QNresidual")])))
+        if not rows:
+            continue
+        start = rows[0][0]
+        earlier = [r for r in joined if r[0] <= start]
+        offset = earlier[-1][1] if earlier else 0.0
+        joined = [r for r in earlier if r[0] < start] + [(t, g + offset) for t, g in rows]
+    return max(abs(g) for _, g in joined) / dE
 
-for tutorial, model, n, case, log in runs():
-    parts = re.search(r"(\d+) fluid \+ (\d+) wall", log)
+
+for tutorial, model, n, case, run in runs():
+    parts = re.search(r"(\d+) fluid \+ (\d+) wall", run["text"])
     particles = f"{parts[1]} + {parts[2]}" if parts else "?"
-    end = re.search(r"End: (\d+) steps in ([0-9.]+) s", log)
-    guard = re.search(r"Wall guard: (\d+) corrections", log)
-    removed = re.search(r"energy removed ([0-9.eE+-]+) J = -QN_guard", log)
-    removed = f"{float(removed[1]):.3g}" if removed else ("0" if not guard else "?")
-    if not end:
-        error = [l for l in log.splitlines() if "error" in l]
-        print(f"| {tutorial} | {model} | {n} | {particles} | failed | | | {error[-1] if error else 'did not finish'} |")
+    guard = "?" if run["guard"] is None else str(run["guard"])
+    removed = "?" if run["guardEnergy"] is None else f"{run['guardEnergy']:.3g}"
+    if not run["finished"]:
+        stopped = re.search(r"stopped by (\S+) at time (\S+) \(step (\d+)", run["last"])
+        if stopped:
+            print(f"| {tutorial} | {model} | {n} | {particles} | stopped | | | by {stopped[1]} at t = {float(stopped[2]):.3g} s "
+                  f"(step {stopped[3]}); startFrom latestTime continues it |")
+            continue
+        error = [l for l in run["last"].splitlines() if "error" in l]
+        print(f"| {tutorial} | {model} | {n} | {particles} | {'failed' if error else 'no end'} | | | "
+              f"{error[-1] if error else 'no end line: still running, or killed'} |")
         continue
     budget = budgetText(case)
     values = summaryValues(budget, ("WNF", "QV", "Qomega", "EFS", "QN", "QNresidual"))
     closure = re.search(r"\|QN - QNresidual\| / dE = ([0-9.eE+-]+)", budget)
     dE = re.search(r"dE = .* = ([0-9.eE+-]+) J", budget)
     worst = largestGap(case, float(dE[1]) if dE else None)
-    print(f"| {tutorial} | {model} | {n} | {particles} | {end[1]} | {float(end[2]):.0f} | {guard[1] if guard else 0} | {removed} | "
+    print(f"| {tutorial} | {model} | {n} | {particles} | {run['steps']} | {wallText(run)} | {guard} | {removed} | "
           + " | ".join(f"{values[k]:.3g}" for k in ("WNF", "QV", "Qomega", "EFS", "QN", "QNresidual"))
           + (f" | {float(closure[1]):.3g}" if closure else " | ?")
           + (f" | {worst:.3g} |" if worst is not None else " | ? |"))

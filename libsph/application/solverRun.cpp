@@ -82,6 +82,18 @@ template <int D> void domainBox(const SetupSettings<D>& s, double hdx, SolverSet
     setup.periodic = s.periodic;
 }
 
+// The wall guard's line of the log (nothing if it never acted): the corrections of this run and
+// the energy they removed.
+template <class Solver> void reportWallGuard(const Solver& solver)
+{
+    if (solver.guardCorrections() > 0)
+        std::printf("Wall guard: %lld corrections (fluid particles put back from beyond the first wall layer), kinetic "
+                    "energy removed %.4g J, potential energy added %.4g J (energy removed %.4g J = -QN_guard)\n",
+                    static_cast<long long>(solver.guardCorrections()), solver.guardKineticEnergy(),
+                    solver.guardPotentialEnergy(), solver.guardEnergy());
+    std::fflush(stdout);
+}
+
 template <int D>
 int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries& dicts, const TimeFolder& start)
 {
@@ -213,19 +225,21 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     }
     if (const int signal = StopSignals::caught()) {
         if (solver.time() != lastWritten) write("Wrote");
+        reportWallGuard(solver);   // this run's share, as for a finished run
+        // the steps and wall time of this run let a script add up a run continued in segments
+        char spent[96];
+        std::snprintf(spent, sizeof spent, "%lld steps in %.2f s wall time",
+                      static_cast<long long>(solver.step() - firstStep),
+                      std::chrono::duration<double>(Clock::now() - wallStart).count());
         std::cerr << "sphFoam: stopped by " << signalName(signal) << " at time " << timeName(solver.time()) << " (step "
-                  << solver.step() << "); the state is in time folder " << timeName(solver.time())
+                  << solver.step() << ", " << spent << "); the state is in time folder " << timeName(solver.time())
                   << ", startFrom latestTime continues from it" << std::endl;
         return 128 + signal;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - wallStart).count();
     const double steps = static_cast<double>(solver.step() - firstStep);
     // the summary lines come before "End:", the last line of the log (scripts look for it there)
-    if (solver.guardCorrections() > 0)
-        std::printf("Wall guard: %lld corrections (fluid particles put back from beyond the first wall layer), kinetic "
-                    "energy removed %.4g J, potential energy added %.4g J (energy removed %.4g J = -QN_guard)\n",
-                    static_cast<long long>(solver.guardCorrections()), solver.guardKineticEnergy(),
-                    solver.guardPotentialEnergy(), solver.guardEnergy());
+    reportWallGuard(solver);
     if (steps > 0) {
         std::printf("End: %lld steps in %.2f s wall time (%.1f steps/s, %.4g particle-steps/s, %.3g us per particle per RK stage)\n",
                     static_cast<long long>(steps), wall, steps / wall, steps * static_cast<double>(solver.fluidCount()) / wall,

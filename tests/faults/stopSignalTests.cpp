@@ -71,7 +71,7 @@ void checkStopBySignal(int signal, const std::string& name, const std::string& t
     CHECK(std::count(s.err.begin(), s.err.end(), '\n') == 1);
     const std::regex line(
         "^sphFoam: stopped by " + name +
-        R"( at time (\S+) \(step \d+\); the state is in time folder (\S+), startFrom latestTime continues from it\n$)");
+        R"( at time (\S+) \(step \d+, \d+ steps in [0-9.]+ s wall time\); the state is in time folder (\S+), startFrom latestTime continues from it\n$)");
     std::smatch m;
     REQUIRE(std::regex_match(s.err, m, line));
     CHECK(m[1].str() == s.folder);
