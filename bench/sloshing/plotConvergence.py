@@ -7,7 +7,9 @@ Three panels over the 2D runs of the CSV files (rows of one endTime; the first f
 taken when they differ): Qtotal/dE against N = H/dx, the enstrophy dissipation away from the walls
 (Qomega - Qomega_wall)/dE against N, and Qtotal/dE against the sphFoam wall time. A run whose
 closure gap |QN - QNresidual| exceeds 5 % of |Qtotal| is drawn hollow: its budget is not a
-measurement at that time step. A later row of the same model and N replaces an earlier one.
+measurement at that time step. A later row of the same model, N and CFL replaces an earlier one;
+rows at a CFL other than 1 are a series of their own ("<model>, CFL <cfl>"; a CSV without the cfl
+column is CFL 1).
 Also prints the drawn values as a Markdown table (Qtotal/dE; away-from-wall Qomega/dE; wall time)."""
 import csv
 import pathlib
@@ -31,15 +33,23 @@ for name in sys.argv[2:]:
                 continue
             endTime = endTime or row["endTime"]
             if row["endTime"] == endTime:
-                rows[(row["model"], float(row["N"]))] = row
+                cfl = row.get("cfl") or "1"
+                series = row["model"] if cfl in ("1", "1.0") else f"{row['model']}, CFL {cfl}"
+                rows[(series, float(row["N"]))] = row
 if not rows:
     sys.exit(f"no 2D rows in {' '.join(sys.argv[2:])}")
 
 order = ["standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"]
-models = sorted({m for m, _ in rows}, key=lambda m: order.index(m) if m in order else len(order))
+def rank(series):
+    """Models in the order of the source's Table I, a model's other CFL after it."""
+    model = series.split(",")[0]
+    return (order.index(model) if model in order else len(order), series)
+
+
+models = sorted({m for m, _ in rows}, key=rank)
 fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-for k, model in enumerate(models):
-    colour = f"C{k}"
+for model in models:
+    colour = f"C{rank(model)[0]}"   # a model's colour at every CFL
     runs = sorted((n, r) for (m, n), r in rows.items() if m == model)
     n = [n for n, _ in runs]
     qtotal = [float(r["Qtotal"]) for _, r in runs]
@@ -47,7 +57,7 @@ for k, model in enumerate(models):
     time = [float(r["wallTime"]) for _, r in runs]
     closed = [abs(float(r["gap"])) <= 0.05 * abs(float(r["Qtotal"])) for _, r in runs]
     for ax, x, y in ((axes[0], n, qtotal), (axes[1], n, bulk), (axes[2], time, qtotal)):
-        ax.plot(x, y, "-", color=colour, label=model)
+        ax.plot(x, y, "--" if ", CFL" in model else "-", color=colour, label=model)
         for xi, yi, c in zip(x, y, closed):
             ax.plot(xi, yi, "o", color=colour, markerfacecolor=colour if c else "none")
 for ax in axes:

@@ -3,14 +3,16 @@
 
     /usr/bin/python3 bench/sloshing/summarise.py [WORK]      (WORK: default bench/sloshing/runs)
     /usr/bin/python3 bench/sloshing/summarise.py --enstrophy [WORK]
-    /usr/bin/python3 bench/sloshing/summarise.py --csv [WORK]   (rows for plotConvergence.py)
+    /usr/bin/python3 bench/sloshing/summarise.py --csv [--cfl X] [WORK]   (rows for plotConvergence.py)
 
 With --enstrophy the table is the split of the enstrophy dissipation instead: QV, Qomega, its part
 next to walls Qomega_wall (energyBudget prints it for logs of commit d6892aa and later) and the rest
 Qomega - Qomega_wall, over dE, and the wall part's share.
 
 With --csv the rows are comma-separated values with the header CSV_COLUMNS, one per finished run,
-the format of docs/sloshing/convergence.csv (bench/sloshing/plotConvergence.py draws it).
+the format of docs/sloshing/convergence.csv (bench/sloshing/plotConvergence.py draws it). Its cfl
+column is the Courant number the log's start line names; the log of an older build (its start line
+ends at writeInterval) gets the --cfl value, or else the case's system/controlDict one.
 
 For each run folder <tutorial>-<model>-N<N>: particles, steps, sphFoam wall time, wall-guard
 corrections and the energy they removed (K - P, = -QN_guard; "?" for a log of a build before the
@@ -27,11 +29,17 @@ import pathlib
 import re
 import sys
 
-args = [a for a in sys.argv[1:] if a not in ("--enstrophy", "--csv")]
-enstrophy = "--enstrophy" in sys.argv[1:]
-csv = "--csv" in sys.argv[1:]
+argv = sys.argv[1:]
+cflDefault = None   # --cfl X: the Courant number of logs that do not name it
+if "--cfl" in argv:
+    k = argv.index("--cfl")
+    cflDefault = argv[k + 1]
+    del argv[k:k + 2]
+args = [a for a in argv if a not in ("--enstrophy", "--csv")]
+enstrophy = "--enstrophy" in argv
+csv = "--csv" in argv
 CSV_COLUMNS = ("tutorial,model,N,endTime,fluid,wall,steps,wallTime,WNF,QV,Qomega,Qomega_wall,EFS,QN,"
-               "QNresidual,Qtotal,gap,source")
+               "QNresidual,Qtotal,gap,cfl,source")
 work = pathlib.Path(args[0] if args else pathlib.Path(__file__).parent / "runs")
 
 
@@ -105,6 +113,18 @@ def solverRun(case):
     return run
 
 
+def courantNumber(case, run):
+    """The run's CFL: from its log's start line, else --cfl, else the case's controlDict ("?")."""
+    named = re.search(r"^Starting from time .*, CFL (\S+)$", run["text"], re.M)
+    if named:
+        return named[1]
+    if cflDefault is not None:
+        return cflDefault
+    control = case / "system" / "controlDict"
+    hit = re.search(r"^\s*cfl\s+([0-9.eE+-]+)\s*;", control.read_text(), re.M) if control.exists() else None
+    return f"{float(hit[1]):g}" if hit else "?"
+
+
 def wallText(run):
     """The run's wall time in s for the tables ("~" marks an estimate, "?" unknown)."""
     return "?" if run["wall"] is None else ("~" if run["estimated"] else "") + f"{run['wall']:.0f}"
@@ -152,7 +172,7 @@ def csvTable():
             continue
         v = summaryValues(budget, keys)
         print(",".join([tutorial, model, n, span[1], parts[1], parts[2], str(run["steps"]), f"{run['wall']:.0f}"]
-                       + [f"{v[k]:.4g}" for k in keys] + [f"{float(closure[1]):.3g}", str(work)]))
+                       + [f"{v[k]:.4g}" for k in keys] + [f"{float(closure[1]):.3g}", courantNumber(case, run), str(work)]))
 
 
 if enstrophy:

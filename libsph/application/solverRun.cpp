@@ -142,7 +142,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
               << (setupSettings.walls ? std::string(", ") + wallVelocityName(schemes.wallVelocity) + " walls" : "")
               << "\n"
               << "Starting from time " << start.name << " (step " << info.step << "), endTime " << control.endTime
-              << " s, writeInterval " << control.writeInterval << " s\n";
+              << " s, writeInterval " << control.writeInterval << " s, CFL " << control.cfl << "\n";
     if (const double rate = solver.model().constants().diffusionRate; rate > 0.0) {
         const double longest = diffusionTimeStep(rate);
         std::cout << "The model's numerical diffusion limits the step to " << longest << " s ("

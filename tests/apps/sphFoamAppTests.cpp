@@ -124,6 +124,9 @@ TEST_CASE("sphFoam writes the time folders, the .pvd and the End line", "[sphFoa
     // "End:" is the last line, as in OpenFOAM: the validation scripts take a run as done by it
     CHECK(std::regex_search(r.output, std::regex(R"(\nEnd: [^\n]*\n?$)")));
     CHECK(r.output.find("Wrote time 0.2 (step") != std::string::npos);
+    // the start line names the run's settings, the Courant number of the controlDict included
+    CHECK(r.output.find("Starting from time 0 (step 0), endTime 0.2 s, writeInterval 0.05 s, CFL 1\n") !=
+          std::string::npos);
     fs::remove_all(c.parent_path());
 }
 
