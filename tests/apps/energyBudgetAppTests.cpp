@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -133,5 +134,53 @@ TEST_CASE("energyBudget: clear errors without an energy log or a heave motion", 
     const auto noHeave = runTool("energyBudget", "-case " + q + " -noPlot");
     CHECK(noHeave.exitCode != 0);
     CHECK(noHeave.output.find("heave amplitude A and frequency f") != std::string::npos);
+    fs::remove_all(c.parent_path());
+}
+
+// The per-period table of a log whose every power is constant: WNF grows by 1 J per period, so each
+// cycle's WNF increment is 1/dE. A last period the run ends short of by less than 1 % of T (an
+// endTime of typed digits, 2 T = 0.30722 s run to 0.3072 s) is a row of its own, up to the last time.
+TEST_CASE("energyBudget: the per-period table reports a last period cut short by less than 1 % of T",
+          "[apps][energyBudget]")
+{
+    const fs::path c = copyTutorial("heaveSloshing2D", "budgetCycles");
+    const std::string q = "'" + c.string() + "'";
+    const double T = 1.0 / 6.51;   // the tutorial's heave frequency
+    auto summaryFor = [&](double endTime) {
+        fs::create_directories(c / "postProcessing/energy/0");
+        std::ofstream log(c / "postProcessing/energy/0/energy.dat");
+        log << "# time EK EP EC WNF QV Qomega QN\n";
+        const int rows = 400;
+        for (int k = 0; k <= rows; ++k) {
+            const double t = endTime * k / rows;
+            log << t << " 0 0 0 " << t / T << " 0 0 " << -t / T << "\n";
+        }
+        log.close();
+        const auto r = runTool("energyBudget", "-case " + q + " -noPlot");
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+        return r.output;
+    };
+    const std::regex cycle2(R"(\n\s+2\s+\S+\s+(\S+))");
+    std::smatch m;
+
+    const std::string whole = summaryFor(2.0 * T);   // exactly two periods: no note
+    INFO(whole);
+    CHECK(whole.find("\n        1 ") != std::string::npos);
+    REQUIRE(std::regex_search(whole, m, cycle2));
+    CHECK(std::stod(m[1]) * 13.5897 == Approx(1.0).epsilon(1e-4));   // WNF increment 1 J over dE
+    CHECK(whole.find("short of a whole period") == std::string::npos);
+
+    const std::string typed = summaryFor(0.3072);   // 2 T - 0.3072 s = 0.013 % of T
+    INFO(typed);
+    REQUIRE(std::regex_search(typed, m, cycle2));
+    CHECK(std::stod(m[1]) * 13.5897 == Approx(0.3072 / T - 1.0).epsilon(1e-4));   // up to the last time
+    CHECK(typed.find("(cycle 2 ends at the last time, 0.013 % of T short of a whole period)") != std::string::npos);
+
+    const std::string half = summaryFor(1.5 * T);   // half a period short: no second row
+    INFO(half);
+    CHECK(half.find("\n        1 ") != std::string::npos);
+    CHECK_FALSE(std::regex_search(half, m, cycle2));
+    CHECK(half.find("short of a whole period") == std::string::npos);
     fs::remove_all(c.parent_path());
 }

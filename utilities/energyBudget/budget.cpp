@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "functionObjects/datFile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -74,6 +75,9 @@ fs::path writeBudget(const fs::path& caseRoot, const Budget& b, const ReferenceE
 namespace {
 
 // Column c of b at time t, linear between rows (clamped to the ends).
+// The share of T a last period may lack and still be reported (printSummary).
+constexpr double shortLastPeriod = 0.01;
+
 double at(const Budget& b, const std::string& c, double t)
 {
     if (t <= b.time.front()) return b.value(0, c);
@@ -116,17 +120,25 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
                   std::abs(b.value(last, "QN") - b.value(last, "QNresidual")) / b.dE);
     os << line;
     const double T = ref.period();
-    const int cycles = static_cast<int>(std::floor((b.time[last] - b.time.front()) / T * (1.0 + 1e-9)));
+    // A last period that the run ends less than 1 % of T short of (an endTime rounded to the
+    // digits one types: 25 T = 3.84025 s run to 3.84 s) is reported up to the last time.
+    const double periods = (b.time[last] - b.time.front()) / T;
+    const int cycles = static_cast<int>(std::floor(periods + shortLastPeriod));
     if (cycles < 1) return;
     os << "  per heave period T = " << T << " s (increments /dE):\n";
     std::snprintf(line, sizeof line, "    %5s %10s %10s %10s %10s %10s %10s %10s\n", "cycle", "t_end", "WNF", "QV",
                   "Qomega", "EFS", "QN", "Qtotal");
     os << line;
     for (int k = 0; k < cycles; ++k) {
-        const double t0 = b.time.front() + k * T, t1 = t0 + T;
+        const double t0 = b.time.front() + k * T, t1 = std::min(t0 + T, b.time[last]);
         auto d = [&](const char* c) { return (at(b, c, t1) - at(b, c, t0)) / b.dE; };
         std::snprintf(line, sizeof line, "    %5d %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g\n", k + 1, t1, d("WNF"),
                       d("QV"), d("Qomega"), d("EFS"), d("QN"), d("QV") + d("QN"));
+        os << line;
+    }
+    if (const double missing = cycles - periods; missing > 1e-6) {
+        std::snprintf(line, sizeof line, "    (cycle %d ends at the last time, %.2g %% of T short of a whole period)\n",
+                      cycles, 100.0 * missing);
         os << line;
     }
 }
