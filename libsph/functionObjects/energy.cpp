@@ -83,6 +83,7 @@ template <class Source> void accumulate(EnergyIntegrals& q, const Source& p, dou
     q.viscous += factor * p.viscous;
     q.enstrophy += factor * p.enstrophy;
     q.enstrophyWall += factor * p.enstrophyWall;
+    q.enstrophyEddy += factor * p.enstrophyEddy;
     q.wall += factor * p.wall;
     q.shift += factor * p.shift;
     if (q.parts.size() < p.parts.size()) q.parts.resize(p.parts.size(), 0.0);
@@ -134,6 +135,15 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
     }
     columns.push_back("Pomega_wall");
     columns.push_back("Qomega_wall");
+    std::string viscousNames;
+    for (const EnergyPart& p : parts_) {
+        if (p.role != EnergyRole::viscous) continue;
+        columns.push_back("PV_" + p.name);
+        columns.push_back("QV_" + p.name);
+        viscousNames += " " + p.name;
+    }
+    columns.push_back("Pomega_eddy");
+    columns.push_back("Qomega_eddy");
     file_.emplace(root_, name_, startTime_, columns,
                   std::vector<std::string>{
                       "energy '" + name_ + "': fluid particles, tank frame (numerics.md section 10): EK = 1/2 sum m |u|^2, "
@@ -150,7 +160,10 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
                           "minus the EP its mirrored positions added; per step, over dt)",
                       "QNresidual = Etotal - Etotal(start) - WNF - QV (the same Q_N as the residual of the balance)",
                       "Pomega_wall, Qomega_wall = the part of Pomega, Qomega from the fluid particles with a wall particle "
-                      "inside their support (their curl includes the walls' ghost velocities)"});
+                      "inside their support (their curl includes the walls' ghost velocities)",
+                      "PV_, QV_ = the viscous parts (" + (viscousNames.empty() ? std::string(" none") : viscousNames) +
+                          " ; laminar: nu, eddy: the LES eddy viscosity nu_T), their sum is PV, QV; "
+                          "Pomega_eddy, Qomega_eddy = the part of Pomega, Qomega with nuT in place of nu + nuT"});
 }
 
 template <int D> void Energy<D>::stage(const StageState<D>& state)
@@ -196,6 +209,12 @@ template <int D> void Energy<D>::execute(const SolverView<D>& view)
     }
     row_.insert(row_.end(), {lastMean_.wall, total_.wall, lastMean_.shift, total_.shift, guardPower, guardQ,
                              lastMean_.enstrophyWall, total_.enstrophyWall});
+    for (std::size_t k = 0; k < parts_.size(); ++k) {
+        if (parts_[k].role != EnergyRole::viscous) continue;
+        row_.push_back(partValue(lastMean_, k));
+        row_.push_back(partValue(total_, k));
+    }
+    row_.insert(row_.end(), {lastMean_.enstrophyEddy, total_.enstrophyEddy});
     file_->write(view.time, row_);
 }
 

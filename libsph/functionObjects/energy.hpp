@@ -39,7 +39,8 @@ template <int D> [[nodiscard]] double viscousPower(const SolverView<D>& view);
 // The time integrals of the stage powers (functionObjects/energyPowers.hpp), accumulated with the
 // RK4 weights: sum over steps and stages of b_s dt P_s.
 struct EnergyIntegrals {
-    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, enstrophyWall = 0.0, wall = 0.0, shift = 0.0;
+    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, enstrophyWall = 0.0, enstrophyEddy = 0.0, wall = 0.0,
+           shift = 0.0;
     std::vector<double> parts;
 
     void add(const StagePowers& p, double weight);

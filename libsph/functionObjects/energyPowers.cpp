@@ -75,9 +75,11 @@ template <int D> StagePowers EnergyPowers<D>::compute(const StageState<D>& s)
         p.nonInertial -= m * s.frameAcceleration.dot(f.velocity[i]);
         if (f.shiftingVelocity) p.shift -= m * fluid.g.dot(f.shiftingVelocity[i]);
         if (G) {
-            const double nu = fluid.nu + (f.eddyViscosity ? f.eddyViscosity[i] : 0.0);
-            const double power = fluid.rho0 * nu * curlSquared<D>(G[i]) * f.volume[i];
+            const double nuT = f.eddyViscosity ? f.eddyViscosity[i] : 0.0;
+            const double perNu = fluid.rho0 * curlSquared<D>(G[i]) * f.volume[i];
+            const double power = (fluid.nu + nuT) * perNu;
             p.enstrophy -= power;
+            p.enstrophyEddy -= nuT * perNu;
             if (nearWall_[i]) p.enstrophyWall -= power;
         }
     }

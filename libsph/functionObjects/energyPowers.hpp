@@ -7,6 +7,7 @@
 //   P_omega = -sum_i rho0 (nu + nu_T,i) |curl u_i|^2 V_i    (renormalised curl; nu_T when les is on)
 //   P_omega,wall = the part of P_omega from the fluid particles with a wall particle inside their
 //             support (their curl sees the walls' ghost velocities; docs/sloshing.md)
+//   P_omega,eddy = -sum_i rho0 nu_T,i |curl u_i|^2 V_i, the eddy viscosity's part of P_omega
 // With these, d(EK + EP + EC)/dt = P_NF + sum_k P_k + P_shift holds exactly for the semi-discrete
 // equations; P_V = sum of the viscous parts, P_wall = sum of the exchange parts (the work of the
 // wall particles' pressure: the exchange parts cancel among fluid particles), and
@@ -24,6 +25,7 @@ struct StagePowers {
     double viscous = 0.0;
     double enstrophy = 0.0;
     double enstrophyWall = 0.0;   // the part of enstrophy from fluid particles next to a wall
+    double enstrophyEddy = 0.0;   // the part of enstrophy the eddy viscosity nu_T does
     double wall = 0.0;
     double shift = 0.0;
     std::vector<double> parts;   // P_k, one per energy part of the model (all roles)

@@ -7,13 +7,16 @@
 #include "models/needs.hpp"
 #include "models/stageFields.hpp"
 
+#include <cstddef>
+#include <tuple>
+
 namespace sph {
 
 template <int D> class LaminarViscousForce {
 public:
     static constexpr Needs needs = Needs::inverseDistance;
     static constexpr EnergyRole energyRole = EnergyRole::viscous;
-    static constexpr const char* energyName = "viscous";
+    static constexpr const char* energyName = "laminar";
     static constexpr double K = 2.0 * (D + 2);
     struct Sum {
         Vec<D> force = Vec<D>::Zero();
@@ -39,9 +42,46 @@ private:
 
 namespace sph {
 
-// Laminar + LES eddy viscosity (numerics.md sections 3b, 4): as above with nu -> nu + nu_T,ij,
-// nu_T,ij = 2 nu_T,i nu_T,j / (nu_T,i + nu_T,j) (harmonic mean, 0 when both vanish; walls carry
-// nu_T = 0, so the eddy viscosity fades at walls).
+// The pair eddy viscosity nu_T,ij = 2 nu_T,i nu_T,j / (nu_T,i + nu_T,j) (harmonic mean, 0 when both
+// vanish; walls carry nu_T = 0, so the eddy viscosity fades at walls).
+template <int D> double pairEddyViscosity(const StageFields<D>& f, std::size_t i, std::size_t j)
+{
+    const double ti = f.eddyViscosity[i], tj = f.eddyViscosity[j];
+    const double sum = ti + tj;
+    return sum > 0.0 ? 2.0 * ti * tj / sum : 0.0;
+}
+
+// The sub-grid part alone: the force above with nu -> nu_T,ij. Not a term of any model's pair
+// loop: the energy budget's share of EddyViscousForce that the eddy viscosity does (P_V,eddy).
+template <int D> class SubGridViscousForce {
+public:
+    static constexpr Needs needs = Needs::inverseDistance | Needs::eddyViscosity;
+    static constexpr EnergyRole energyRole = EnergyRole::viscous;
+    static constexpr const char* energyName = "eddy";
+    static constexpr double K = 2.0 * (D + 2);
+    struct Sum {
+        Vec<D> force = Vec<D>::Zero();
+    };
+
+    explicit SubGridViscousForce(double rho0) : factor_(K * rho0) {}
+
+    void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
+    {
+        const double pi = (f.viscousVelocity[i] - f.viscousVelocity[g.j]).dot(g.rij) * g.invR2;
+        s.force += (pairEddyViscosity(f, i, g.j) * pi * f.volume[g.j]) * g.gradW;
+    }
+    void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
+    {
+        out.dudt[i] += (factor_ / f.density[i]) * s.force;
+    }
+
+private:
+    double factor_;
+};
+
+// Laminar + LES eddy viscosity (numerics.md sections 3b, 4): the laminar force with
+// nu -> nu + nu_T,ij, one pair evaluation for both. The energy budget evaluates it as its two
+// parts, laminar and eddy, whose rates add up to its own.
 template <int D> class EddyViscousForce {
 public:
     static constexpr Needs needs = Needs::inverseDistance | Needs::eddyViscosity;
@@ -52,23 +92,26 @@ public:
         Vec<D> force = Vec<D>::Zero();
     };
 
-    EddyViscousForce(double nu, double rho0) : nu_(nu), factor_(K * rho0) {}
+    EddyViscousForce(double nu, double rho0) : nu_(nu), rho0_(rho0), factor_(K * rho0) {}
 
     void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
     {
-        const double ti = f.eddyViscosity[i], tj = f.eddyViscosity[g.j];
-        const double sum = ti + tj;
-        const double nuT = sum > 0.0 ? 2.0 * ti * tj / sum : 0.0;
         const double pi = (f.viscousVelocity[i] - f.viscousVelocity[g.j]).dot(g.rij) * g.invR2;
-        s.force += ((nu_ + nuT) * pi * f.volume[g.j]) * g.gradW;
+        s.force += ((nu_ + pairEddyViscosity(f, i, g.j)) * pi * f.volume[g.j]) * g.gradW;
     }
     void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
     {
         out.dudt[i] += (factor_ / f.density[i]) * s.force;
     }
 
+    [[nodiscard]] std::tuple<LaminarViscousForce<D>, SubGridViscousForce<D>> energyParts() const
+    {
+        return {LaminarViscousForce<D>(nu_, rho0_), SubGridViscousForce<D>(rho0_)};
+    }
+
 private:
     double nu_;
+    double rho0_;
     double factor_;
 };
 

@@ -184,3 +184,48 @@ TEST_CASE("energyBudget: the per-period table reports a last period cut short by
     CHECK(half.find("short of a whole period") == std::string::npos);
     fs::remove_all(c.parent_path());
 }
+
+// A run continued with a newer sphFoam logs more columns after the restart: the segments are joined
+// on the columns they share (the integrals go on from the earlier segment's value), and the summary
+// names the columns it left out. A log with the eddy parts prints them.
+TEST_CASE("energyBudget: restart segments with different columns, and the eddy-viscosity parts", "[apps][energyBudget]")
+{
+    const fs::path c = copyTutorial("heaveSloshing2D", "budgetColumns");
+    const std::string q = "'" + c.string() + "'";
+    const double dE = 13.5897;   // the tutorial's, J
+    fs::create_directories(c / "postProcessing/energy/0");
+    fs::create_directories(c / "postProcessing/energy/0.1");
+    {
+        std::ofstream a(c / "postProcessing/energy/0/energy.dat");
+        a << "# time EK EP EC WNF QV Qomega QN\n";
+        for (int k = 0; k <= 10; ++k) a << 0.01 * k << " 0 0 0 " << 0.1 * k << " " << -0.05 * k << " -0.01 " << -0.05 * k << "\n";
+        // the newer version: its columns in another order, with the eddy parts
+        std::ofstream b(c / "postProcessing/energy/0.1/energy.dat");
+        b << "# time EK EP EC WNF QV QV_eddy Qomega QN Qomega_eddy\n";
+        for (int k = 0; k <= 10; ++k)
+            b << 0.1 + 0.01 * k << " 0 0 0 " << 0.1 * k << " " << -0.05 * k << " " << -0.02 * k << " -0.01 " << -0.05 * k
+              << " -0.001\n";
+    }
+    auto r = runTool("energyBudget", "-case " + q + " -noPlot");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.output.find("do not all have the columns QV_eddy Qomega_eddy") != std::string::npos);
+    CHECK(r.output.find("QV_eddy  ") == std::string::npos);   // not a summary line: left out
+    // WNF: 1 J in each segment, joined to 2 J
+    const std::regex wnf(R"(\n\s+WNF\s+(\S+))");
+    std::smatch m;
+    REQUIRE(std::regex_search(r.output, m, wnf));
+    CHECK(std::stod(m[1]) * dE == Approx(2.0).epsilon(1e-4));
+
+    fs::remove_all(c / "postProcessing/energy/0");   // the newer segment alone: the parts are printed
+    r = runTool("energyBudget", "-case " + q + " -noPlot");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.output.find("do not all have the columns") == std::string::npos);
+    const std::regex eddy(R"(\n\s+QV_eddy\s+(\S+)\s+(\S+) %  \(the part of QV the LES eddy viscosity does\))");
+    REQUIRE(std::regex_search(r.output, m, eddy));
+    CHECK(std::stod(m[1]) * dE == Approx(-0.2).epsilon(1e-4));
+    CHECK(std::stod(m[2]) == Approx(100.0 * 0.2 / 1.0).epsilon(1e-4));   // share of Qtotal = QV + QN = -1 J
+    CHECK(r.output.find("Qomega_eddy") != std::string::npos);
+    fs::remove_all(c.parent_path());
+}

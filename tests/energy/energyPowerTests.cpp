@@ -139,7 +139,8 @@ TEST_CASE("energy powers: deltaSPH parts equal the hand sums of their terms", "[
                      CHECK(P["deltaDiffusion"] == Approx(delta).epsilon(1e-12));
                      CHECK(P["deltaDiffusion"] < 0.0);
                      const double visc = handPower(s, sph::LaminarViscousForce<2>(s.fluid->nu, s.fluid->rho0));
-                     CHECK(P["viscous"] == Approx(visc).epsilon(1e-12));
+                     CHECK(P["laminar"] == Approx(visc).epsilon(1e-12));
+                     CHECK(P.count("eddy") == 0);   // no LES: no eddy part
                      CHECK(P["@viscous"] < 0.0);
                      const double wall = handPower(s, sph::CentredContinuity<2>{}) +
                                          handPower(s, sph::ConservativePressureGradient<2>{});
@@ -204,9 +205,18 @@ TEST_CASE("energy powers: deltaStarSPH ALE terms, adaptive diffusion and hybrid 
                              shift -= s.particles->mass[i] * s.fluid->g.dot(s.fields->shiftingVelocity[i]);
                      CHECK(P["@shift"] == Approx(shift).epsilon(1e-12));
                      CHECK(shift != 0.0);
-                     const double eddy = handPower(s, sph::EddyViscousForce<2>(s.fluid->nu, rho0));
-                     CHECK(P["viscous"] == Approx(eddy).epsilon(1e-12));
+                     // the model's viscous term (nu + nu_T in one pair sum) is evaluated as its two
+                     // parts: laminar (nu) and eddy (nu_T), each its hand sum; together the term's
+                     const double both = handPower(s, sph::EddyViscousForce<2>(s.fluid->nu, rho0));
+                     const double laminar = handPower(s, sph::LaminarViscousForce<2>(s.fluid->nu, rho0));
+                     const double eddy = handPower(s, sph::SubGridViscousForce<2>(rho0));
+                     CHECK(P["laminar"] == Approx(laminar).epsilon(1e-12));
+                     CHECK(P["eddy"] == Approx(eddy).epsilon(1e-12));
+                     CHECK(P["@viscous"] == Approx(both).epsilon(1e-12));
+                     CHECK(laminar + eddy == Approx(both).epsilon(1e-12));
+                     CHECK(laminar < 0.0);
                      CHECK(eddy < 0.0);
+                     CHECK(std::abs(eddy) > 1e-3 * std::abs(laminar));   // the LES acts in this state
                  });
 }
 

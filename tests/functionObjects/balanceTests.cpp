@@ -200,11 +200,13 @@ public:
         viscous += s.weight * p.viscous;
         enstrophy += s.weight * p.enstrophy;
         enstrophyWall += s.weight * p.enstrophyWall;
+        enstrophyEddy += s.weight * p.enstrophyEddy;
         numerical += s.weight * p.numerical(s.model->energyParts());
         weights += s.weight;
         ++stages;
     }
-    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, enstrophyWall = 0.0, numerical = 0.0, weights = 0.0;
+    double nonInertial = 0.0, viscous = 0.0, enstrophy = 0.0, enstrophyWall = 0.0, enstrophyEddy = 0.0, numerical = 0.0,
+           weights = 0.0;
     int stages = 0;
 
 private:
@@ -270,6 +272,55 @@ TEST_CASE("energy: the .dat file integrates the stage powers with the RK4 weight
     CHECK(col("QN") == Approx(log.numerical).epsilon(1e-12));
     CHECK(col("QNresidual") == Approx(t.kinetic + t.potential + t.elastic - e0 - col("WNF") - col("QV")).epsilon(1e-9));
     fs::remove_all(root);
+}
+
+// With LES the viscous columns split into the viscosity's part and the eddy viscosity's: PV_laminar
+// + PV_eddy = PV, Qomega_eddy the nu_T share of Qomega; without LES there is no eddy part.
+TEST_CASE("energy: the laminar and eddy parts of QV and Qomega", "[functionObjects][energy]")
+{
+    for (const bool les : {true, false}) {
+        INFO("les " << les);
+        const fs::path root = freshCase(les ? "energyLes" : "energyLaminar");
+        auto solver = sphTest::solverFromText<2>(
+            "dimension 2; dx 0.01; domain { min (0 0); max (0.2 0.2); } walls { layers auto; }"
+            "regions { water { shape box; min (0 0); max (0.2 0.1); pressure hydrostatic; velocity (\"3*y\" 0); } }",
+            "rho0 1000; nu 1e-6; g (0 -9.81); c0 20;", les ? "model deltaSPH; les { Cs 0.12; }" : "model deltaSPH;", 1.0,
+            0.0, [](ParticleSet<2>&) {});
+        Energy<2> e("energy", parseDictionary("type energy;", "system/controlDict"), CaseDirectory(root), 0.0);
+        PowerLog log;
+        solver.addStageObserver(&e);
+        solver.addStageObserver(&log);
+        e.execute(solver.view());
+        for (int k = 0; k < 3; ++k) {
+            solver.advance(1.0);
+            solver.refreshDerivedFields();
+            e.execute(solver.view());
+        }
+        const fs::path file = root / "postProcessing/energy/0/energy.dat";
+        const std::vector<std::string> names = headerColumns(file);
+        const std::vector<double> r = lastRow(file);
+        REQUIRE(r.size() == names.size());
+        auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+        auto col = [&](const std::string& n) {
+            REQUIRE(has(n));
+            return r[std::size_t(std::find(names.begin(), names.end(), n) - names.begin())];
+        };
+        CHECK(col("QV_laminar") < 0.0);
+        CHECK(col("Qomega_eddy") == Approx(log.enstrophyEddy).epsilon(1e-12));
+        if (les) {
+            // in the shear 3 y the eddy viscosity nu_T = (Cs l)^2 ||D|| is above nu = 1e-6 m^2/s
+            CHECK(col("QV_eddy") < 0.0);
+            CHECK(col("QV_laminar") + col("QV_eddy") == Approx(col("QV")).epsilon(1e-12));
+            CHECK(col("Qomega_eddy") < 0.0);
+            CHECK(col("Qomega_eddy") > col("Qomega"));
+            CHECK(std::abs(col("QV_eddy")) > std::abs(col("QV_laminar")));
+        } else {
+            CHECK_FALSE(has("QV_eddy"));
+            CHECK(col("QV_laminar") == Approx(col("QV")).epsilon(1e-14));
+            CHECK(col("Qomega_eddy") == 0.0);
+        }
+        fs::remove_all(root);
+    }
 }
 
 TEST_CASE("front: the furthest fluid particle, and the furthest with 3 fluid neighbours", "[functionObjects][front]")

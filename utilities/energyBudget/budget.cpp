@@ -44,7 +44,14 @@ Budget computeBudget(const EnergyLog& log, double dE)
     Budget b;
     b.dE = dE;
     b.time = log.time;
-    if (const auto it = log.values.find("Qomega_wall"); it != log.values.end()) b.qomegaWall = it->second.back();
+    auto lastOf = [&](const char* c) {
+        const auto it = log.values.find(c);
+        return it != log.values.end() ? std::optional<double>(it->second.back()) : std::nullopt;
+    };
+    b.qomegaWall = lastOf("Qomega_wall");
+    b.qvEddy = lastOf("QV_eddy");
+    b.qomegaEddy = lastOf("Qomega_eddy");
+    b.leftOut = log.leftOut;
     const double e0 = EK[0] + EP[0] + EC[0];
     for (std::size_t k = 0; k < log.time.size(); ++k) {
         const double residual = EK[k] + EP[k] + EC[k] - e0 - WNF[k] - QV[k];
@@ -101,6 +108,11 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
     std::snprintf(line, sizeof line, "  dE = rho L H W (A Omega)^2 / 2 = %.6g J  (rho %g, L %g, H %g, W %g; A %g, f %g Hz)\n",
                   b.dE, ref.rho0, ref.L, ref.H, ref.W, ref.amplitude, ref.frequency);
     os << line;
+    if (!b.leftOut.empty()) {
+        os << "  (the log's restart segments do not all have the columns";
+        for (const std::string& c : b.leftOut) os << ' ' << c;
+        os << ": a run continued with another sphFoam version; they are left out)\n";
+    }
     const double qtotal = b.value(last, "QV") + b.value(last, "QN");
     auto share = [&](double q) { return qtotal != 0.0 ? 100.0 * q / qtotal : 0.0; };
     os << "  at the end (/dE, and share of Qtotal):\n";
@@ -108,12 +120,16 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
         const double q = b.value(last, c);
         std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%\n", c, q / b.dE, share(q));
         os << line;
-        if (std::string(c) == "Qomega" && b.qomegaWall) {
-            // the particles next to walls: their curl sees the walls' ghost velocities (docs/sloshing.md)
-            const double w = *b.qomegaWall;
-            std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%  (the part of Qomega next to walls)\n",
-                          "Qomega_wall", w / b.dE, share(w));
+        auto part = [&](const char* name, const std::optional<double>& q, const char* what) {
+            if (!q) return;
+            std::snprintf(line, sizeof line, "    %-11s %12.5g  %8.2f %%  (%s)\n", name, *q / b.dE, share(*q), what);
             os << line;
+        };
+        if (std::string(c) == "QV") part("QV_eddy", b.qvEddy, "the part of QV the LES eddy viscosity does");
+        if (std::string(c) == "Qomega") {
+            // the particles next to walls: their curl sees the walls' ghost velocities (docs/sloshing.md)
+            part("Qomega_wall", b.qomegaWall, "the part of Qomega next to walls");
+            part("Qomega_eddy", b.qomegaEddy, "the part of Qomega the LES eddy viscosity does");
         }
     }
     std::snprintf(line, sizeof line, "    %-11s %12.5g\n    |QN - QNresidual| / dE = %.3g\n", "Qtotal", qtotal / b.dE,

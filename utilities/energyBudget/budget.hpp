@@ -20,6 +20,8 @@ struct Budget {
     std::vector<std::vector<double>> rows;   // one per time, budgetColumns() order
     double dE = 0.0;
     std::optional<double> qomegaWall;        // the log's Qomega_wall at the last time; none in older logs
+    std::optional<double> qvEddy, qomegaEddy;   // QV_eddy (with LES), Qomega_eddy at the last time
+    std::vector<std::string> leftOut;        // log columns not in every restart segment (EnergyLog)
 
     [[nodiscard]] double value(std::size_t row, const std::string& column) const;
 };

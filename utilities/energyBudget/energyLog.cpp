@@ -85,13 +85,25 @@ EnergyLog readEnergyLog(const fs::path& root, const std::string& name)
     std::sort(segments.begin(), segments.end(), [](const Segment& a, const Segment& b) { return a.start < b.start; });
 
     EnergyLog log;
-    log.columns = segments.front().columns;
+    // The columns every segment has, in the first one's order: a run continued with another
+    // sphFoam version may log more (or fewer) columns; those are left out, and named.
+    for (const std::string& c : segments.front().columns) {
+        const bool everywhere = std::all_of(segments.begin(), segments.end(), [&](const Segment& s) {
+            return std::find(s.columns.begin(), s.columns.end(), c) != s.columns.end();
+        });
+        if (everywhere) log.columns.push_back(c);
+    }
+    for (const Segment& s : segments)
+        for (const std::string& c : s.columns)
+            if (std::find(log.columns.begin(), log.columns.end(), c) == log.columns.end() &&
+                std::find(log.leftOut.begin(), log.leftOut.end(), c) == log.leftOut.end())
+                log.leftOut.push_back(c);
     for (const std::string& c : log.columns) log.values[c];
     for (const Segment& s : segments) {
         log.files.push_back(s.file);
-        if (s.columns != log.columns)
-            throw Error(s.file.string() + ": columns differ from " + log.files.front().string() +
-                        " (a different model, or a log of another sphFoam version?)");
+        std::vector<std::size_t> index;   // log column k is the segment's column index[k]
+        for (const std::string& c : log.columns)
+            index.push_back(std::size_t(std::find(s.columns.begin(), s.columns.end(), c) - s.columns.begin()));
         // Drop rows of earlier segments after this restart; a row at the restart time joins them.
         const double eps = 1e-9 * std::max(1.0, std::abs(s.start));
         while (!log.time.empty() && log.time.back() > s.start + eps) {
@@ -112,7 +124,8 @@ EnergyLog readEnergyLog(const fs::path& root, const std::string& name)
         }
         for (const std::vector<double>& row : s.rows) {
             log.time.push_back(row[0]);
-            for (std::size_t k = 0; k < log.columns.size(); ++k) log.values[log.columns[k]].push_back(row[k + 1] + offset[k]);
+            for (std::size_t k = 0; k < log.columns.size(); ++k)
+                log.values[log.columns[k]].push_back(row[index[k] + 1] + offset[k]);
         }
     }
     if (log.time.empty()) throw Error(log.files.back().string() + ": no rows yet");
