@@ -7,7 +7,8 @@
 
 With --enstrophy the table is the split of the enstrophy dissipation instead: QV, Qomega, its part
 next to walls Qomega_wall (energyBudget prints it for logs of commit d6892aa and later) and the rest
-Qomega - Qomega_wall, over dE, and the wall part's share.
+Qomega - Qomega_wall, over dE, and the wall part's share; then the LES eddy viscosity's parts
+QV_eddy and Qomega_eddy ("-" for logs before commit 8b4d85b, or without LES).
 
 With --csv the rows are comma-separated values with the header CSV_COLUMNS, one per finished run,
 the format of docs/sloshing/convergence.csv (bench/sloshing/plotConvergence.py draws it). Its cfl
@@ -146,17 +147,19 @@ def summaryValues(budget, keys):
 
 
 def enstrophyTable():
-    print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] |")
-    print("|" + " --- |" * 9)
+    print("| tutorial | model | N | wall time [s] | QV/dE | Qomega/dE | Qomega_wall/dE | next to walls | Qomega - Qomega_wall [dE] "
+          "| QV_eddy/dE | Qomega_eddy/dE |")
+    print("|" + " --- |" * 11)
     for tutorial, model, n, case, run in runs(key=lambda r: (float(r.name.rsplit("-N", 1)[1]), r.name)):
         budget = budgetText(case)
-        v = summaryValues(budget, ("QV", "Qomega", "Qomega_wall"))
+        v = summaryValues(budget, ("QV", "Qomega", "Qomega_wall", "QV_eddy", "Qomega_eddy"))
         if not run["finished"] or v["Qomega"] != v["Qomega"]:
             print(f"| {tutorial} | {model} | {n} | {'did not finish' if not run['finished'] else 'no budget'} |")
             continue
         share = 100 * v["Qomega_wall"] / v["Qomega"] if v["Qomega"] else float("nan")
         print(f"| {tutorial} | {model} | {n} | {wallText(run)} | {v['QV']:.3g} | {v['Qomega']:.3g} | {v['Qomega_wall']:.3g} | "
-              f"{share:.1f} % | {v['Qomega'] - v['Qomega_wall']:.3g} |")
+              f"{share:.1f} % | {v['Qomega'] - v['Qomega_wall']:.3g} | "
+              + " | ".join("-" if v[k] != v[k] else f"{v[k]:.3g}" for k in ("QV_eddy", "Qomega_eddy")) + " |")
 
 
 def csvTable():
