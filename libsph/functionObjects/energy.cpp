@@ -108,6 +108,32 @@ double numericalSum(const EnergyIntegrals& q, const std::vector<EnergyPart>& par
 
 double partValue(const EnergyIntegrals& q, std::size_t k) { return k < q.parts.size() ? q.parts[k] : 0.0; }
 
+// Appends "<P>_<name> <Q>_<name>" for each part of the role (P, Q: "PN", "QN" or "PV", "QV");
+// returns the names, each after a space.
+std::string appendPartColumns(std::vector<std::string>& columns, const std::vector<EnergyPart>& parts, EnergyRole role,
+                              const std::string& power, const std::string& integral)
+{
+    std::string names;
+    for (const EnergyPart& p : parts) {
+        if (p.role != role) continue;
+        columns.push_back(power + "_" + p.name);
+        columns.push_back(integral + "_" + p.name);
+        names += " " + p.name;
+    }
+    return names;
+}
+
+// Appends the mean power and the integral of each part of the role (the columns above).
+void appendPartValues(std::vector<double>& row, const std::vector<EnergyPart>& parts, EnergyRole role,
+                      const EnergyIntegrals& mean, const EnergyIntegrals& total)
+{
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        if (parts[k].role != role) continue;
+        row.push_back(partValue(mean, k));
+        row.push_back(partValue(total, k));
+    }
+}
+
 } // namespace
 
 template <int D>
@@ -122,26 +148,14 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
     if (view.model) parts_ = view.model->energyParts();
     std::vector<std::string> columns{"EK", "EP", "EC", "Etotal", "PNF", "WNF", "PV", "QV",
                                      "Pomega", "Qomega", "PN", "QN", "QNresidual"};
-    std::string partNames;
-    for (const EnergyPart& p : parts_) {
-        if (p.role != EnergyRole::numerical) continue;
-        columns.push_back("PN_" + p.name);
-        columns.push_back("QN_" + p.name);
-        partNames += " " + p.name;
-    }
+    const std::string partNames = appendPartColumns(columns, parts_, EnergyRole::numerical, "PN", "QN");
     for (const char* extra : {"wall", "shift", "guard"}) {
         columns.push_back(std::string("PN_") + extra);
         columns.push_back(std::string("QN_") + extra);
     }
     columns.push_back("Pomega_wall");
     columns.push_back("Qomega_wall");
-    std::string viscousNames;
-    for (const EnergyPart& p : parts_) {
-        if (p.role != EnergyRole::viscous) continue;
-        columns.push_back("PV_" + p.name);
-        columns.push_back("QV_" + p.name);
-        viscousNames += " " + p.name;
-    }
+    const std::string viscousNames = appendPartColumns(columns, parts_, EnergyRole::viscous, "PV", "QV");
     columns.push_back("Pomega_eddy");
     columns.push_back("Qomega_eddy");
     file_.emplace(root_, name_, startTime_, columns,
@@ -202,18 +216,10 @@ template <int D> void Energy<D>::execute(const SolverView<D>& view)
             lastMean_.nonInertial, total_.nonInertial, lastMean_.viscous, total_.viscous,
             lastMean_.enstrophy, total_.enstrophy, numericalSum(lastMean_, parts_) + guardPower, qn,
             total - startEnergy_ - total_.nonInertial - total_.viscous};
-    for (std::size_t k = 0; k < parts_.size(); ++k) {
-        if (parts_[k].role != EnergyRole::numerical) continue;
-        row_.push_back(partValue(lastMean_, k));
-        row_.push_back(partValue(total_, k));
-    }
+    appendPartValues(row_, parts_, EnergyRole::numerical, lastMean_, total_);
     row_.insert(row_.end(), {lastMean_.wall, total_.wall, lastMean_.shift, total_.shift, guardPower, guardQ,
                              lastMean_.enstrophyWall, total_.enstrophyWall});
-    for (std::size_t k = 0; k < parts_.size(); ++k) {
-        if (parts_[k].role != EnergyRole::viscous) continue;
-        row_.push_back(partValue(lastMean_, k));
-        row_.push_back(partValue(total_, k));
-    }
+    appendPartValues(row_, parts_, EnergyRole::viscous, lastMean_, total_);
     row_.insert(row_.end(), {lastMean_.enstrophyEddy, total_.enstrophyEddy});
     file_->write(view.time, row_);
 }

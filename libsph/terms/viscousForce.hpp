@@ -51,33 +51,7 @@ template <int D> double pairEddyViscosity(const StageFields<D>& f, std::size_t i
     return sum > 0.0 ? 2.0 * ti * tj / sum : 0.0;
 }
 
-// The sub-grid part alone: the force above with nu -> nu_T,ij. Not a term of any model's pair
-// loop: the energy budget's share of EddyViscousForce that the eddy viscosity does (P_V,eddy).
-template <int D> class SubGridViscousForce {
-public:
-    static constexpr Needs needs = Needs::inverseDistance | Needs::eddyViscosity;
-    static constexpr EnergyRole energyRole = EnergyRole::viscous;
-    static constexpr const char* energyName = "eddy";
-    static constexpr double K = 2.0 * (D + 2);
-    struct Sum {
-        Vec<D> force = Vec<D>::Zero();
-    };
-
-    explicit SubGridViscousForce(double rho0) : factor_(K * rho0) {}
-
-    void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
-    {
-        const double pi = (f.viscousVelocity[i] - f.viscousVelocity[g.j]).dot(g.rij) * g.invR2;
-        s.force += (pairEddyViscosity(f, i, g.j) * pi * f.volume[g.j]) * g.gradW;
-    }
-    void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
-    {
-        out.dudt[i] += (factor_ / f.density[i]) * s.force;
-    }
-
-private:
-    double factor_;
-};
+template <int D> class SubGridViscousForce;
 
 // Laminar + LES eddy viscosity (numerics.md sections 3b, 4): the laminar force with
 // nu -> nu + nu_T,ij, one pair evaluation for both. The energy budget evaluates it as its two
@@ -113,6 +87,16 @@ private:
     double nu_;
     double rho0_;
     double factor_;
+};
+
+// The sub-grid part alone: the force above with nu = 0 (nu -> nu_T,ij; 0 + nu_T,ij is exact). Not a
+// term of any model's pair loop: the energy budget's share of EddyViscousForce that the eddy
+// viscosity does (P_V,eddy).
+template <int D> class SubGridViscousForce : public EddyViscousForce<D> {
+public:
+    static constexpr const char* energyName = "eddy";
+
+    explicit SubGridViscousForce(double rho0) : EddyViscousForce<D>(0.0, rho0) {}
 };
 
 } // namespace sph
