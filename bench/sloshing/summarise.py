@@ -25,7 +25,9 @@ A run continued in segments (stopped by a signal, then `startFrom latestTime`) i
 its logs log.sphFoam and log.sphFoam.<k>: steps, wall time and guard corrections are summed over
 the segments from step 0 to the end. A stop line of a build before the stop line named its wall
 time has its segment's time estimated from the segment's last progress line (steps over the
-particle-steps rate); the table marks such a wall time with "~"."""
+particle-steps rate), and so has a segment killed without a stop line, up to the step the next
+segment starts from (its guard count is then unknown, "?"); the table marks such a wall time
+with "~"."""
 import pathlib
 import re
 import sys
@@ -82,7 +84,18 @@ def segments(case):
                         seg["estimated"] = True
             if seg["start"] not in found or (seg["end"] or -1) > (found[seg["start"]]["end"] or -1):
                 found[seg["start"]] = seg
-    return [found[k] for k in sorted(found)]
+    segs = [found[k] for k in sorted(found)]
+    # A segment killed without a stop line (SIGKILL, a lost machine) ends where the next one, started
+    # from its last written time folder, begins; its time to there is estimated from its rate.
+    for seg, following in zip(segs, segs[1:]):
+        if seg["end"] is None and following["start"] > seg["start"]:
+            fluid = re.search(r"(\d+) fluid \+", seg["text"])
+            last = re.findall(r"step (\d+) .* ([0-9.eE+]+) particle-steps/s", seg["text"])
+            seg["end"] = following["start"]
+            if fluid and last:
+                seg["wall"] = (following["start"] - seg["start"]) * int(fluid[1]) / float(last[-1][1])
+                seg["estimated"] = True
+    return segs
 
 
 def solverRun(case):
