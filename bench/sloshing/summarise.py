@@ -57,6 +57,17 @@ def runs(key=None):
         yield tutorial, model, n, case, solverRun(case)
 
 
+def estimateWall(seg, toStep=None):
+    """Sets seg's wall time, estimated from its last progress line: the steps from its start to
+    toStep (default: that line's step) at the line's particle-steps rate."""
+    fluid = re.search(r"(\d+) fluid \+", seg["text"])
+    last = re.findall(r"step (\d+) .* ([0-9.eE+]+) particle-steps/s", seg["text"])
+    if fluid and last:
+        steps = (int(last[-1][0]) if toStep is None else toStep) - seg["start"]
+        seg["wall"] = steps * int(fluid[1]) / float(last[-1][1])
+        seg["estimated"] = True
+
+
 def segments(case):
     """The sphFoam runs in the case's logs, one dict each (start step, end step, wall time, ...),
     by start step; a segment found in two logs (a log joined by hand) is taken once."""
@@ -77,11 +88,7 @@ def segments(case):
                 if stop[2]:
                     seg["wall"] = float(stop[2])
                 else:   # older build: the last progress line's rate gives the time to its step
-                    fluid = re.search(r"(\d+) fluid \+", text)
-                    last = re.findall(r"step (\d+) .* ([0-9.eE+]+) particle-steps/s", text)
-                    if fluid and last:
-                        seg["wall"] = (int(last[-1][0]) - seg["start"]) * int(fluid[1]) / float(last[-1][1])
-                        seg["estimated"] = True
+                    estimateWall(seg)
             if seg["start"] not in found or (seg["end"] or -1) > (found[seg["start"]]["end"] or -1):
                 found[seg["start"]] = seg
     segs = [found[k] for k in sorted(found)]
@@ -89,12 +96,8 @@ def segments(case):
     # from its last written time folder, begins; its time to there is estimated from its rate.
     for seg, following in zip(segs, segs[1:]):
         if seg["end"] is None and following["start"] > seg["start"]:
-            fluid = re.search(r"(\d+) fluid \+", seg["text"])
-            last = re.findall(r"step (\d+) .* ([0-9.eE+]+) particle-steps/s", seg["text"])
             seg["end"] = following["start"]
-            if fluid and last:
-                seg["wall"] = (following["start"] - seg["start"]) * int(fluid[1]) / float(last[-1][1])
-                seg["estimated"] = True
+            estimateWall(seg, following["start"])
     return segs
 
 
