@@ -126,11 +126,12 @@ template <int D> SortedParticles<D> sortForNeighbours(const ParticleSet<D>& part
         s.volume[i] = s.set.mass[i] / s.set.density[i];
         s.fluidMask[i] = s.set.kind[i] == Kind::fluid ? 1.0 : 0.0;
     }
-    WallVelocityRule<D> rule{pc.wallVelocity, Vec<D>::Zero(), Vec<D>::Zero()};
+    Vec<D> faceLo, faceHi;
     for (int a = 0; a < D; ++a) {
-        rule.faceLo[a] = pc.domainMin[a];
-        rule.faceHi[a] = pc.domainMax[a];
+        faceLo[a] = pc.domainMin[a];
+        faceHi[a] = pc.domainMax[a];
     }
+    const WallVelocityRule<D> rule(pc.wallVelocity, faceLo, faceHi);
     s.viscousVelocity = pc.walls ? wallGhostVelocities<D>(s.set, s.cells, kernel, rule) : s.set.velocity;
     return s;
 }

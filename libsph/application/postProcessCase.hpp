@@ -25,7 +25,7 @@ struct PostProcessCase {
     std::array<bool, 3> periodic{};  // system/caseSetupDict (none when absent)
     std::array<double, 3> domainMin{}, domainMax{};
     bool walls = false;                              // system/caseSetupDict has walls
-    WallVelocity wallVelocity = WallVelocity::noSlip;   // system/sphSchemes, after -set
+    WallVelocitySetting wallVelocity;                // system/sphSchemes, after -set
 };
 
 // Reads the settings and checks every selected <time>/particles.h5 reads completely (all

@@ -139,7 +139,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const Dictionaries&
     std::cout << "sphFoam: " << D << "D, model " << modelName << ", " << solver.fluidCount() << " fluid + "
               << solver.particles().size() - solver.fluidCount() << " wall particles, h = " << setup.h
               << " m, c0 = " << fluid.c0 << " m/s"
-              << (setupSettings.walls ? std::string(", ") + wallVelocityName(schemes.wallVelocity) + " walls" : "")
+              << (setupSettings.walls ? ", " + schemes.wallVelocity.describe(D) : "")
               << "\n"
               << "Starting from time " << start.name << " (step " << info.step << "), endTime " << control.endTime
               << " s, writeInterval " << control.writeInterval << " s, CFL " << control.cfl << "\n";

@@ -15,6 +15,35 @@ const std::vector<std::string>& schemeSettingsKeys()
     return keys;
 }
 
+namespace {
+
+WallVelocity wallVelocityChoice(const Dictionary& dict, const std::string& key)
+{
+    return dict.getChoice(key, {"noSlip", "freeSlip"}, "wallVelocity setting") == "noSlip" ? WallVelocity::noSlip
+                                                                                        : WallVelocity::freeSlip;
+}
+
+// `wallVelocity noSlip;` or `wallVelocity { default noSlip; zMin freeSlip; ... }`.
+WallVelocitySetting readWallVelocity(const Dictionary& schemes)
+{
+    if (!schemes.isDict("wallVelocity")) return WallVelocitySetting::all(wallVelocityChoice(schemes, "wallVelocity"));
+    const Dictionary& faces = schemes.subDict("wallVelocity");
+    std::vector<std::string> known{"default"};
+    known.insert(known.end(), wallFaceNames.begin(), wallFaceNames.end());
+    faces.checkKnownKeys(known);
+    WallVelocitySetting s;
+    if (faces.found("default")) s.fallback = wallVelocityChoice(faces, "default");
+    for (std::size_t f = 0; f < wallFaceNames.size(); ++f) {
+        const std::string name = wallFaceNames[f];
+        s.face[f] = faces.found(name) ? wallVelocityChoice(faces, name) : s.fallback;
+        if (f >= 4 && faces.found(name) && s.zFaceOrigin.empty())
+            s.zFaceOrigin = located(faces.file(), faces.entry(name).line, "wallVelocity face '" + name + "'");
+    }
+    return s;
+}
+
+} // namespace
+
 SchemeSettings readSchemeSettings(const Dictionary& dict)
 {
     dict.checkKnownKeys(schemeSettingsKeys());
@@ -22,10 +51,7 @@ SchemeSettings readSchemeSettings(const Dictionary& dict)
     if (dict.found("model")) s.model = dict.getChoice("model", modelNames(), "model");
     s.hdx = dict.getOrDefault<double>("hdx", 2.0);
     if (dict.found("wallGuard")) s.wallGuard = dict.getChoice("wallGuard", {"on", "off"}, "wallGuard setting") == "on";
-    if (dict.found("wallVelocity"))
-        s.wallVelocity = dict.getChoice("wallVelocity", {"noSlip", "freeSlip"}, "wallVelocity setting") == "noSlip"
-                             ? WallVelocity::noSlip
-                             : WallVelocity::freeSlip;
+    if (dict.found("wallVelocity")) s.wallVelocity = readWallVelocity(dict);
     if (dict.found("freeSurfaceUpdate"))
         s.freeSurfaceEveryStage =
             dict.getChoice("freeSurfaceUpdate", {"step", "stage"}, "freeSurfaceUpdate setting") == "stage";

@@ -17,9 +17,10 @@ struct SchemeSettings {
     // face of the tank) at the end of a step is put back (mirrored) with its velocity into the
     // wall removed (docs/theory.md).
     bool wallGuard = true;
-    // wallVelocity noSlip|freeSlip: the ghost velocity of the wall particles in the viscous term
-    // and the velocity gradient (boundary/wallVelocity.hpp).
-    WallVelocity wallVelocity = WallVelocity::noSlip;
+    // wallVelocity noSlip|freeSlip, or { default noSlip; zMin freeSlip; ... } per face: the ghost
+    // velocity of the wall particles in the viscous term and the velocity gradient
+    // (boundary/wallVelocity.hpp).
+    WallVelocitySetting wallVelocity;
     // freeSurfaceUpdate step|stage: the free-surface detection (flags, normals, the hybrid
     // gradient's inner particles) once per time step, at its first RK stage, or at every stage
     // (docs/theory.md, "Free-surface flags and the order in time").

@@ -127,6 +127,18 @@ TEST_CASE("sphFoam writes the time folders, the .pvd and the End line", "[sphFoa
     // the start line names the run's settings, the Courant number of the controlDict included
     CHECK(r.output.find("Starting from time 0 (step 0), endTime 0.2 s, writeInterval 0.05 s, CFL 1\n") !=
           std::string::npos);
+    CHECK(r.output.find(" m/s, noSlip walls\n") != std::string::npos);   // and the walls' rule
+    fs::remove_all(c.parent_path());
+}
+
+TEST_CASE("sphFoam names the wall velocity rule of each face in its first line", "[sphFoam][walls]")
+{
+    const fs::path c = setUpCase("wallFaces");
+    const auto r = runTool("sphFoam", "-case " + c.string() +
+                                          " -set endTime=0.01 -set writeInterval=0.01 -set \"wallVelocity={ yMax freeSlip; }\"");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.output.find(" m/s, walls noSlip on xMin xMax yMin, freeSlip on yMax\n") != std::string::npos);
     fs::remove_all(c.parent_path());
 }
 
