@@ -36,7 +36,8 @@ WallVelocitySetting readWallVelocity(const Dictionary& schemes)
     for (std::size_t f = 0; f < wallFaceNames.size(); ++f) {
         const std::string name = wallFaceNames[f];
         s.face[f] = faces.found(name) ? wallVelocityChoice(faces, name) : s.fallback;
-        if (f >= 4 && faces.found(name) && s.zFaceOrigin.empty())
+        const bool zFace = f >= 4;   // zMin, zMax: refused in a 2D case (WallVelocityRule<2>)
+        if (zFace && faces.found(name) && s.zFaceOrigin.empty())
             s.zFaceOrigin = located(faces.file(), faces.entry(name).line, "wallVelocity face '" + name + "'");
     }
     return s;
