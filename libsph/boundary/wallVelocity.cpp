@@ -31,9 +31,8 @@ std::string WallVelocitySetting::describe(int dimension) const
 
 template <int D>
 WallVelocityRule<D>::WallVelocityRule(WallVelocity all, const Vec<D>& lo, const Vec<D>& hi)
-    : fallback(all), faceLo(lo), faceHi(hi)
+    : WallVelocityRule(WallVelocitySetting::all(all), lo, hi)
 {
-    face.fill(all);
 }
 
 template <int D>
