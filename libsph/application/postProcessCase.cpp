@@ -6,28 +6,17 @@
 #include "core/error.hpp"
 #include "io/particleFile.hpp"
 #include "models/schemeSettings.hpp"
-#include "neighbour/reorder.hpp"
-#include "setup/setupSettings.hpp"
+#include "neighbour/caseCells.hpp"
 
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 namespace sph {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-template <int D> void readDomain(const Dictionary& setupDict, PostProcessCase& pc)
-{
-    const SetupSettings<D> s = readSetupSettings<D>(setupDict);
-    for (int a = 0; a < D; ++a) {
-        pc.periodic[a] = s.periodic[a];
-        pc.domainMin[a] = s.domainMin[a];
-        pc.domainMax[a] = s.domainMax[a];
-    }
-    pc.walls = s.walls;
-}
 
 template <int D> void checkReadable(const fs::path& file)
 {
@@ -43,35 +32,42 @@ PostProcessCase openPostProcessCase(const CommandLine& cl)
 {
     PostProcessCase pc;
     pc.caseDir = CaseDirectory(cl.caseDir());
+    const bool hasSchemes = fs::exists(pc.caseDir.root() / "system/sphSchemes");
     Dictionary schemes = pc.caseDir.readOptional("system/sphSchemes");
-    Dictionary setup = pc.caseDir.readOptional("system/caseSetupDict");
-    applyOverrides(cl.overrides(), {{"sphSchemes", &schemes, schemeSettingsKeys()},
-                                    {"caseSetupDict", &setup, setupSettingsKeys()}});
+    applyOverrides(cl.overrides(), {{"sphSchemes", &schemes, schemeSettingsKeys()}});
     const SchemeSettings schemeSettings = readSchemeSettings(schemes);
     pc.hdx = schemeSettings.hdx;
     pc.wallVelocity = schemeSettings.wallVelocity;
     pc.times = cl.selectedTimes();
 
-    bool first = true;
+    std::optional<CaseDescription> first;
+    std::string firstName;
     for (const TimeFolder& t : pc.times) {
         const fs::path file = t.path / "particles.h5";
         if (!fs::exists(file)) throw Error(file.string() + ": no such file (time folder " + t.name + " has no particles.h5)");
-        const int d = io::readParticleFileDimension(file);
-        if (first) pc.dimension = d;
-        else if (d != pc.dimension)
-            throw Error(file.string() + ": particle file of dimension " + std::to_string(d) + ", the first selected time has " +
-                        std::to_string(pc.dimension));
-        first = false;
-        if (d == 2) checkReadable<2>(file);
+        const io::ParticleFileHeader header = io::readParticleFileHeader(file);
+        const CaseDescription& d = requireCaseDescription(header.description, file.string());
+        if (!first) {
+            first = d;
+            firstName = file.string();
+        } else if (const std::string diff = geometryDifference(d, *first); !diff.empty()) {
+            throw Error(file.string() + ": not a state of the same case as " + firstName + " (" + diff + ")");
+        }
+        if (header.dimension == 2) checkReadable<2>(file);
         else checkReadable<3>(file);
     }
-    if (fs::exists(pc.caseDir.root() / "system/caseSetupDict")) {
-        if (readSetupDimension(setup) != pc.dimension)
-            throw Error((pc.times.front().path / "particles.h5").string() + ": particle file of dimension " +
-                        std::to_string(pc.dimension) + ", but system/caseSetupDict says dimension " +
-                        std::to_string(readSetupDimension(setup)));
-        if (pc.dimension == 2) readDomain<2>(setup, pc);
-        else readDomain<3>(setup, pc);
+    // The set-up in 0/ (when it is not selected) names the case the selected times must belong to.
+    const fs::path setUp = pc.caseDir.root() / "0" / "particles.h5";
+    if (first && fs::exists(setUp) && firstName != setUp.string()) {
+        const io::ParticleFileHeader zero = io::readParticleFileHeader(setUp);
+        if (zero.description)
+            if (const std::string diff = geometryDifference(*first, *zero.description); !diff.empty())
+                throw Error(firstName + ": not a state of the case set up in 0/particles.h5 (" + diff + ")");
+    }
+    if (first) {
+        pc.description = *first;
+        pc.dimension = first->dimension;
+        if (!hasSchemes) pc.hdx = first->hdx;
     }
     return pc;
 }
@@ -98,41 +94,19 @@ template <int D> SortedParticles<D> sortForNeighbours(const ParticleSet<D>& part
 {
     const double h = pc.hdx * dx;
     const WendlandC2<D> kernel(h);
-    Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();
-    if (particles.size() > 0) {
-        lo = particles.position.front();
-        hi = lo;
-    }
-    for (const Vec<D>& r : particles.position) {
-        if (!r.allFinite()) throw Error("a particle has a non-finite position");
-        lo = lo.cwiseMin(r);
-        hi = hi.cwiseMax(r);
-    }
-    std::array<bool, D> periodic{};
-    for (int a = 0; a < D; ++a) {
-        if (!pc.periodic[a]) continue;
-        periodic[a] = true;
-        lo[a] = pc.domainMin[a];
-        hi[a] = pc.domainMax[a];
-    }
-    SortedParticles<D> s{particles, {}, {}, {}, {}, kernel, CellList<D>(lo, hi, kernel.support(), periodic)};
-    s.cells.wrap(s.set.position);
-    s.cells.build(s.set.position);
-    s.fileRow = s.cells.permutation();
-    reorder(s.set, s.fileRow);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if (!particles.position[i].allFinite())
+            throw Error("particle id " + std::to_string(particles.id[i]) + " has a non-finite position");
+    SortedParticles<D> s{particles, {}, {}, {}, {}, kernel, caseCellList<D>(caseBox<D>(pc.description), kernel.support())};
+    s.fileRow = sortByCellAndId<D>(s.set, s.cells);
     s.volume.resize(s.set.size());
     s.fluidMask.resize(s.set.size());
     for (std::size_t i = 0; i < s.set.size(); ++i) {
         s.volume[i] = s.set.mass[i] / s.set.density[i];
         s.fluidMask[i] = s.set.kind[i] == Kind::fluid ? 1.0 : 0.0;
     }
-    Vec<D> faceLo, faceHi;
-    for (int a = 0; a < D; ++a) {
-        faceLo[a] = pc.domainMin[a];
-        faceHi[a] = pc.domainMax[a];
-    }
-    const WallVelocityRule<D> rule(pc.wallVelocity, faceLo, faceHi);
-    s.viscousVelocity = pc.walls ? wallGhostVelocities<D>(s.set, s.cells, kernel, rule) : s.set.velocity;
+    const WallVelocityRule<D> rule(pc.wallVelocity, pc.description.lo<D>(), pc.description.hi<D>());
+    s.viscousVelocity = pc.description.walls() ? wallGhostVelocities<D>(s.set, s.cells, kernel, rule) : s.set.velocity;
     return s;
 }
 

@@ -1,12 +1,15 @@
 // What the post-processing utilities (vorticityField, freeSurfaceExtract) share: the selected
-// time folders, each particles.h5 checked complete before anything is written, h / dx from
-// system/sphSchemes, the periodic axes of system/caseSetupDict, and a cell-sorted copy of a
-// time's particles with the stage arrays the operators read (walls with the solver's ghost velocity).
+// time folders, each particles.h5 checked complete before anything is written, the case they
+// describe (domain, periodic axes, walls: core/caseDescription.hpp), h / dx from system/sphSchemes
+// (the folders' own when the case has none), and a time's particles sorted as the solver sorts
+// them (neighbour/caseCells.hpp) with the stage arrays the operators read (walls with the
+// solver's ghost velocity).
 #pragma once
 #include "boundary/wallVelocity.hpp"
 #include "case/caseDirectory.hpp"
 #include "case/commandLine.hpp"
 #include "case/timeFolders.hpp"
+#include "core/caseDescription.hpp"
 #include "core/particleSet.hpp"
 #include "kernel/wendlandC2.hpp"
 #include "models/stageFields.hpp"
@@ -21,11 +24,9 @@ struct PostProcessCase {
     CaseDirectory caseDir{"."};
     std::vector<TimeFolder> times;   // selected by -time / -latestTime, all by default
     int dimension = 2;
-    double hdx = 2.0;                // system/sphSchemes (default 2), after -set
-    std::array<bool, 3> periodic{};  // system/caseSetupDict (none when absent)
-    std::array<double, 3> domainMin{}, domainMax{};
-    bool walls = false;                              // system/caseSetupDict has walls
-    WallVelocitySetting wallVelocity;                // system/sphSchemes, after -set
+    double hdx = 2.0;                // system/sphSchemes after -set; the folders' without sphSchemes
+    CaseDescription description;     // of the first selected time (every other one the same case)
+    WallVelocitySetting wallVelocity;   // system/sphSchemes, after -set
 };
 
 // Reads the settings and checks every selected <time>/particles.h5 reads completely (all
@@ -51,8 +52,8 @@ template <int D> struct SortedParticles {
     [[nodiscard]] std::vector<double> toFileOrder(const std::vector<double>& sorted, int components) const;
 };
 
-// Box: the particles' bounding box, the domain on periodic axes; h = hdx * dx. The wall ghost
-// velocities are rebuilt as the solver builds them (boundary/wallFill.hpp).
+// h = hdx * dx; the cell list and the order are the solver's. The wall ghost velocities are
+// rebuilt as the solver builds them (boundary/wallFill.hpp).
 template <int D>
 [[nodiscard]] SortedParticles<D> sortForNeighbours(const ParticleSet<D>& particles, const PostProcessCase& pc,
                                                    double dx);

@@ -49,7 +49,7 @@ struct WallVelocitySetting {
 template <int D> struct WallVelocityRule {
     std::array<WallVelocity, 2 * D> face{};   // all noSlip
     WallVelocity fallback = WallVelocity::noSlip;
-    // The tank's interior (the faces of caseSetupDict's domain); a wall particle lies behind the
+    // The tank's interior (the faces of the case's domain); a wall particle lies behind the
     // faces along whose axis it is outside [faceLo, faceHi].
     Vec<D> faceLo = Vec<D>::Zero(), faceHi = Vec<D>::Zero();
 

@@ -1,6 +1,7 @@
 // Listing and selecting time folders (case-format.md, "Layout" and "Command line").
 #include "case/timeFolders.hpp"
 
+#include "case/timeMatch.hpp"
 #include "case/timeName.hpp"
 #include "core/error.hpp"
 
@@ -28,13 +29,6 @@ std::vector<TimeFolder> listTimeFolders(const fs::path& caseDir)
 }
 
 namespace {
-
-// Times given on the command line match folder times to this relative tolerance.
-bool nearlyEqual(double a, double b)
-{
-    if (!std::isfinite(a) || !std::isfinite(b)) return false;
-    return std::abs(a - b) <= 1e-9 * std::max({1e-300, std::abs(a), std::abs(b)});
-}
 
 double parseBound(const std::string& text, const std::string& item, const std::string& whole, double open)
 {
@@ -76,7 +70,7 @@ TimeSelection TimeSelection::parse(const std::string& text)
 bool TimeSelection::selects(double t) const
 {
     return std::any_of(ranges_.begin(), ranges_.end(), [t](const Range& r) {
-        return (t >= r.lo && t <= r.hi) || nearlyEqual(t, r.lo) || nearlyEqual(t, r.hi);
+        return (t >= r.lo && t <= r.hi) || sameTime(t, r.lo) || sameTime(t, r.hi);
     });
 }
 

@@ -1,10 +1,12 @@
 // ParticleSet<D>: the particles as arrays of fields (structure of arrays), plus optional
 // named output fields. Indices are local and may be reordered; `id` is the stable identity.
 #pragma once
+#include "core/caseDescription.hpp"
 #include "core/vec.hpp"
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,9 @@ struct StateInfo {
     // it), so that a restart repeats the straight run exactly.
     bool hasTankState = false;
     double tankDisplacement = 0.0, tankVelocity = 0.0, tankFluidForce = 0.0;
+    // What the case is (caseSetup writes it, sphFoam copies it); absent in a file written before
+    // time folders described their case.
+    std::optional<CaseDescription> description;
 };
 
 } // namespace sph

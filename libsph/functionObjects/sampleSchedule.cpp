@@ -1,7 +1,7 @@
 // Common keys of function objects and their sampling schedule.
 #include "functionObjects/sampleSchedule.hpp"
 
-#include <cmath>
+#include "case/timeMatch.hpp"
 
 namespace sph {
 
@@ -9,10 +9,9 @@ bool SampleSchedule::due(double time)
 {
     if (interval_ <= 0.0) return true;
     // Times close to a multiple (round-off of the accumulated time) count as reaching it.
-    const double tolerance = 1e-9 * interval_;
-    if (!first_ && time < next_ - tolerance) return false;
+    if (!first_ && !reached(time, next_, interval_)) return false;
     first_ = false;
-    next_ = (std::floor(time / interval_ + 1e-9) + 1.0) * interval_;
+    next_ = nextMultiple(time, interval_);
     return true;
 }
 

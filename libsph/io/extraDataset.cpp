@@ -1,6 +1,7 @@
 // writeExtraDataset(s): adds or replaces optional datasets of a particle file, copy-on-write
 // (copy to "<file>.tmp", modify the copy, rename over), so a failure leaves the original intact.
 #include "io/atomicFile.hpp"
+#include "io/caseAttributes.hpp"
 #include "io/hdf5Access.hpp"
 #include "io/particleChecks.hpp"
 #include "io/particleFile.hpp"
@@ -70,6 +71,26 @@ void writeExtraDatasets(const std::filesystem::path& file, const std::vector<Ext
             hdf5::writeDataset(h5, d.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.values.data(), shape);
             if (!d.description.empty()) hdf5::writeDatasetAttribute(h5, d.name, "description", d.description);
         }
+        hdf5::close(h5);
+    });
+}
+
+void writeCaseDescription(const std::filesystem::path& file, const CaseDescription& description)
+{
+    const std::string fileName = file.string();
+    {
+        const hdf5::File original = hdf5::openForReading(file);
+        const std::int64_t dimension = hdf5::readIntegerAttribute(original, "dimension");
+        const double dx = hdf5::readDoubleAttribute(original, "dx");
+        if (dimension != description.dimension || dx != description.dx)
+            throw Error(fileName + ": a " + std::to_string(dimension) + "D state of dx " + std::to_string(dx) +
+                        ", the case description is of a " + std::to_string(description.dimension) + "D case of dx " +
+                        std::to_string(description.dx));
+    }
+    writeAtomically(file, [&](const std::filesystem::path& tmp) {
+        copyFile(file, tmp, fileName);
+        hdf5::File h5 = hdf5::openForUpdate(tmp, fileName);
+        writeCaseAttributes(h5, description);
         hdf5::close(h5);
     });
 }

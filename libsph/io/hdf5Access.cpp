@@ -26,7 +26,17 @@ void silenceErrorStack()
 
 herr_t innermostMessage(unsigned n, const H5E_error2_t* error, void* data) noexcept
 {
-    if (n == 0 && error->desc != nullptr) *static_cast<std::string*>(data) = error->desc;
+    if (n != 0 || error->desc == nullptr) return 0;
+    // One line: HDF5's write-failure text carries ctime()'s newline.
+    std::string& out = *static_cast<std::string*>(data);
+    out.clear();
+    for (const char* c = error->desc; *c != '\0'; ++c) {
+        if (*c == '\n' || *c == '\r') {
+            if (!out.empty() && out.back() != ' ') out += ' ';
+        } else {
+            out += *c;
+        }
+    }
     return 0;
 }
 
@@ -81,16 +91,28 @@ void readScalarAttribute(const File& file, const std::string& attribute, hid_t m
     if (H5Aread(id.get(), memType, out) < 0) fail(file.name, "cannot read attribute '" + attribute + "'");
 }
 
-void writeScalarAttribute(const File& file, const std::string& attribute, hid_t fileType, hid_t memType,
-                          const void* value)
+void writeAttributeOfShape(const File& file, const std::string& attribute, hid_t fileType, hid_t memType,
+                           const void* value, const Hid& space)
 {
     if (H5Aexists(file.id.get(), attribute.c_str()) > 0) H5Adelete(file.id.get(), attribute.c_str());
-    const Hid space(H5Screate(H5S_SCALAR), H5Sclose);
     const Hid id(
         H5Acreate2(file.id.get(), attribute.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT),
         H5Aclose);
     if (!id.valid() || H5Awrite(id.get(), memType, value) < 0)
         fail(file.name, "cannot write attribute '" + attribute + "'");
+}
+
+void writeScalarAttribute(const File& file, const std::string& attribute, hid_t fileType, hid_t memType,
+                          const void* value)
+{
+    writeAttributeOfShape(file, attribute, fileType, memType, value, Hid(H5Screate(H5S_SCALAR), H5Sclose));
+}
+
+void writeArrayAttribute(const File& file, const std::string& attribute, hid_t fileType, hid_t memType,
+                         const void* values, std::size_t count)
+{
+    const hsize_t n = count;
+    writeAttributeOfShape(file, attribute, fileType, memType, values, Hid(H5Screate_simple(1, &n, nullptr), H5Sclose));
 }
 
 } // namespace
@@ -240,6 +262,16 @@ void writeAttribute(const File& file, const std::string& attribute, std::int32_t
     writeScalarAttribute(file, attribute, H5T_STD_I32LE, H5T_NATIVE_INT32, &value);
 }
 
+void writeAttribute(const File& file, const std::string& attribute, const std::vector<double>& values)
+{
+    writeArrayAttribute(file, attribute, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size());
+}
+
+void writeAttribute(const File& file, const std::string& attribute, const std::vector<std::int32_t>& values)
+{
+    writeArrayAttribute(file, attribute, H5T_STD_I32LE, H5T_NATIVE_INT32, values.data(), values.size());
+}
+
 // Variable-length, ASCII character set: h5py reads it as str, h5dump prints it, and C readers
 // using plain H5T_C_S1 can read it (HDF5 has no ASCII <-> UTF-8 conversion path).
 void writeAttribute(const File& file, const std::string& attribute, const std::string& value)
@@ -284,6 +316,22 @@ std::int64_t readIntegerAttribute(const File& file, const std::string& attribute
     std::int64_t value = 0;
     readScalarAttribute(file, attribute, H5T_NATIVE_INT64, &value);
     return value;
+}
+
+std::vector<double> readDoubleArrayAttribute(const File& file, const std::string& attribute, std::size_t count)
+{
+    const Hid id = openAttribute(file, attribute);
+    const Hid type(H5Aget_type(id.get()), H5Tclose);
+    const Hid space(H5Aget_space(id.get()), H5Sclose);
+    const H5T_class_t cls = H5Tget_class(type.get());
+    const hssize_t points = H5Sget_simple_extent_npoints(space.get());
+    if ((cls != H5T_INTEGER && cls != H5T_FLOAT) || points != static_cast<hssize_t>(count))
+        fail(file.name, "attribute '" + attribute + "' is not " + std::to_string(count) + " number" +
+                            (count == 1 ? "" : "s"));
+    std::vector<double> values(count);
+    if (H5Aread(id.get(), H5T_NATIVE_DOUBLE, values.data()) < 0)
+        fail(file.name, "cannot read attribute '" + attribute + "'");
+    return values;
 }
 
 // Accepts fixed-length and variable-length strings (h5py writes either).

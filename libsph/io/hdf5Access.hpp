@@ -50,6 +50,9 @@ void writeAttribute(const File& file, const std::string& attribute, double value
 void writeAttribute(const File& file, const std::string& attribute, std::int64_t value);
 void writeAttribute(const File& file, const std::string& attribute, std::int32_t value);
 void writeAttribute(const File& file, const std::string& attribute, const std::string& value);
+// One-dimensional numeric array attributes (the case description's domain, periodic axes, faces).
+void writeAttribute(const File& file, const std::string& attribute, const std::vector<double>& values);
+void writeAttribute(const File& file, const std::string& attribute, const std::vector<std::int32_t>& values);
 // A variable-length string attribute on a dataset (replaced when present).
 void writeDatasetAttribute(const File& file, const std::string& dataset, const std::string& attribute,
                            const std::string& value);
@@ -59,5 +62,8 @@ void writeDatasetAttribute(const File& file, const std::string& dataset, const s
 [[nodiscard]] double readDoubleAttribute(const File& file, const std::string& attribute);
 [[nodiscard]] std::int64_t readIntegerAttribute(const File& file, const std::string& attribute);
 [[nodiscard]] std::string readStringAttribute(const File& file, const std::string& attribute);
+// A numeric array attribute of exactly `count` values (a scalar when count is 1).
+[[nodiscard]] std::vector<double> readDoubleArrayAttribute(const File& file, const std::string& attribute,
+                                                           std::size_t count);
 
 } // namespace sph::io::hdf5

@@ -5,6 +5,7 @@
 #include "core/particleSet.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,15 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleSet<D>& 
 // Reads the `dimension` attribute; throws sph::Error naming the file when it is not a
 // particle file (missing, truncated, not HDF5, no dimension attribute).
 [[nodiscard]] int readParticleFileDimension(const std::filesystem::path& file);
+
+// The root attributes alone (no dataset is read): dimension, time, dx and the case description.
+struct ParticleFileHeader {
+    int dimension = 2;
+    double time = 0.0;
+    double dx = 0.0;
+    std::optional<CaseDescription> description;
+};
+[[nodiscard]] ParticleFileHeader readParticleFileHeader(const std::filesystem::path& file);
 
 // Reads a particle file; checks the dimension equals D and every required dataset exists
 // with N rows (N x D for vectors). Optional datasets present are loaded into the optional
@@ -41,6 +51,10 @@ struct ExtraDataset {
     std::string description;
 };
 void writeExtraDatasets(const std::filesystem::path& file, const std::vector<ExtraDataset>& datasets);
+
+// Adds (or replaces) the case description of an existing particle file, copy-on-write as above
+// (caseSetup -upgrade: folders written before time folders described their case).
+void writeCaseDescription(const std::filesystem::path& file, const CaseDescription& description);
 
 // Names of all datasets in the file (sorted).
 [[nodiscard]] std::vector<std::string> listDatasets(const std::filesystem::path& file);

@@ -1,5 +1,6 @@
 // readParticleFile, readParticleFileDimension, listDatasets: particle files back into a
 // ParticleSet, with the shape of every dataset checked against the `dimension` attribute.
+#include "io/caseAttributes.hpp"
 #include "io/hdf5Access.hpp"
 #include "io/particleChecks.hpp"
 #include "io/particleFile.hpp"
@@ -79,6 +80,17 @@ int readParticleFileDimension(const std::filesystem::path& file)
     return dimensionOf(h5);
 }
 
+ParticleFileHeader readParticleFileHeader(const std::filesystem::path& file)
+{
+    const hdf5::File h5 = hdf5::openForReading(file);
+    ParticleFileHeader header;
+    header.dimension = dimensionOf(h5);
+    header.time = hdf5::readDoubleAttribute(h5, "time");
+    header.dx = hdf5::readDoubleAttribute(h5, "dx");
+    header.description = readCaseAttributes(h5, header.dimension, header.dx);
+    return header;
+}
+
 template <int D> ParticleSet<D> readParticleFile(const std::filesystem::path& file, StateInfo& info)
 {
     static_assert(D == 2 || D == 3);
@@ -94,6 +106,7 @@ template <int D> ParticleSet<D> readParticleFile(const std::filesystem::path& fi
     read.dx = hdf5::readDoubleAttribute(h5, "dx");
     read.model = hdf5::readStringAttribute(h5, "model");
     read.version = hdf5::readStringAttribute(h5, "version");
+    read.description = readCaseAttributes(h5, dimension, read.dx);
     read.hasTankState = hdf5::hasAttribute(h5, "tankDisplacement");
     if (read.hasTankState) {
         read.tankDisplacement = hdf5::readDoubleAttribute(h5, "tankDisplacement");

@@ -1,10 +1,12 @@
 // writeParticleFile: a ParticleSet and its StateInfo as an HDF5 particle file, written to
 // "<file>.tmp" and renamed (case-format.md, "HDF5 particle file").
 #include "io/atomicFile.hpp"
+#include "io/caseAttributes.hpp"
 #include "io/hdf5Access.hpp"
 #include "io/particleChecks.hpp"
 #include "io/particleFile.hpp"
 
+#include "core/error.hpp"
 #include "sph/version.hpp"
 
 namespace sph::io {
@@ -35,6 +37,10 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleSet<D>& 
     static_assert(D == 2 || D == 3);
     const std::string name = file.string();
     checkParticleSet(particles, name);
+    if (info.description && (info.description->dimension != D || info.description->dx != info.dx))
+        throw Error(name + ": the case description is of a " + std::to_string(info.description->dimension) +
+                    "D case of dx " + std::to_string(info.description->dx) + ", the state " + std::to_string(D) +
+                    "D of dx " + std::to_string(info.dx));
     writeAtomically(file, [&](const std::filesystem::path& tmp) {
         hdf5::File h5 = hdf5::create(tmp, name);
         // The dimension is the template's: StateInfo::dimension may be a stale default.
@@ -45,6 +51,7 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleSet<D>& 
         hdf5::writeAttribute(h5, "model", info.model);
         hdf5::writeAttribute(h5, "version",
                              info.version.empty() ? std::string(toolkitVersion) : info.version);
+        if (info.description) writeCaseAttributes(h5, *info.description);
         if (info.hasTankState) {
             hdf5::writeAttribute(h5, "tankDisplacement", info.tankDisplacement);
             hdf5::writeAttribute(h5, "tankVelocity", info.tankVelocity);

@@ -3,6 +3,7 @@
 #include "solver/fluidSolver.hpp"
 
 #include "boundary/wallFill.hpp"
+#include "neighbour/caseCells.hpp"
 #include "neighbour/reorder.hpp"
 #include "time/rungeKutta4.hpp"
 
@@ -22,7 +23,7 @@ namespace {
 // weight of order (distance moved / h)^3.
 template <int D> CellList<D> makeCells(const SolverSetup<D>& s, double support)
 {
-    return CellList<D>(s.boxLo, s.boxHi, support, s.periodic);
+    return caseCellList<D>(CaseBox<D>{s.boxLo, s.boxHi, s.periodic}, support);
 }
 
 template <int D> std::string positionText(const Vec<D>& r)
@@ -72,17 +73,7 @@ template <int D> TankKinematics FluidSolver<D>::tank() const
 
 template <int D> void FluidSolver<D>::rebuildNeighbours()
 {
-    cells_.wrap(set_.position);
-    cells_.build(set_.position);
-    // Within a cell, particles go by id: the order (and so every sum) then depends only on
-    // positions and ids, not on the order before, and a restart repeats the run exactly.
-    std::vector<std::size_t> order = cells_.permutation();
-    const std::vector<std::size_t>& start = cells_.cellStart();
-    for (std::size_t c = 0; c + 1 < start.size(); ++c)
-        std::sort(order.begin() + static_cast<std::ptrdiff_t>(start[c]),
-                  order.begin() + static_cast<std::ptrdiff_t>(start[c + 1]),
-                  [this](std::size_t a, std::size_t b) { return set_.id[a] < set_.id[b]; });
-    reorder(set_, order);
+    (void)sortByCellAndId<D>(set_, cells_);
     for (std::size_t i = 0; i < set_.size(); ++i) fluidMask_[i] = set_.kind[i] == Kind::fluid ? 1.0 : 0.0;
     activeWalls_ = wallsNearFluid<D>(set_, viscousVelocity_, cells_, setup_.fluid);
 }

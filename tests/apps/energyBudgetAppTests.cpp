@@ -19,6 +19,14 @@ using sphTest::runTool;
 
 namespace {
 
+// A copy of the heave tutorial with its 0/ set up (energyBudget takes L, H, W from the time folders).
+fs::path setUpHeave(const std::string& tag)
+{
+    const fs::path c = copyTutorial("heaveSloshing2D", tag);
+    REQUIRE(runTool("caseSetup", "-case '" + c.string() + "' -noVTK").exitCode == 0);
+    return c;
+}
+
 // A heave case run for `endTime` with deltaSPH at dx = 0.005 (20 x 10 particles).
 fs::path heaveRun(const std::string& tag, const std::string& model = "deltaSPH")
 {
@@ -114,7 +122,7 @@ TEST_CASE("energyBudget: the contract's columns, dE from the dictionaries, summa
           Approx(e1 - e0 - column(t, last, "WNF") - column(t, last, "QV")).epsilon(1e-9));
     CHECK(column(t, last, "QN") < 0.0);
     CHECK(std::abs(column(t, last, "QN") - column(t, last, "QNresidual")) < 0.01 * std::abs(column(t, last, "WNF")));
-    CHECK(readText(file).find("from system/caseSetupDict") != std::string::npos);
+    CHECK(readText(file).find("from 0.04/particles.h5") != std::string::npos);   // the latest time folder
     CHECK(r.output.find("dE = rho L H W (A Omega)^2 / 2 = 13.5") != std::string::npos);
     CHECK(r.output.find("QNresidual") != std::string::npos);
     CHECK(r.output.find("Qomega_wall") != std::string::npos);   // the energy log has the near-wall part
@@ -141,7 +149,7 @@ TEST_CASE("energyBudget: the contract's columns, dE from the dictionaries, summa
 
 TEST_CASE("energyBudget: clear errors without an energy log or a heave motion", "[apps][energyBudget]")
 {
-    const fs::path c = copyTutorial("heaveSloshing2D", "budgetError");
+    const fs::path c = setUpHeave("budgetError");
     const std::string q = "'" + c.string() + "'";
     const auto noLog = runTool("energyBudget", "-case " + q + " -noPlot");
     CHECK(noLog.exitCode != 0);
@@ -164,7 +172,7 @@ TEST_CASE("energyBudget: clear errors without an energy log or a heave motion", 
 TEST_CASE("energyBudget: the per-period table reports a last period cut short by less than 1 % of T",
           "[apps][energyBudget]")
 {
-    const fs::path c = copyTutorial("heaveSloshing2D", "budgetCycles");
+    const fs::path c = setUpHeave("budgetCycles");
     const double T = 1.0 / 6.51;   // the tutorial's heave frequency
     auto summaryFor = [&](double endTime) {
         return summaryOfLog(c, 400, [&](int k) {
@@ -201,7 +209,7 @@ TEST_CASE("energyBudget: the per-period table reports a last period cut short by
 // names the columns it left out. A log with the eddy parts prints them.
 TEST_CASE("energyBudget: restart segments with different columns, and the eddy-viscosity parts", "[apps][energyBudget]")
 {
-    const fs::path c = copyTutorial("heaveSloshing2D", "budgetColumns");
+    const fs::path c = setUpHeave("budgetColumns");
     const std::string q = "'" + c.string() + "'";
     const double dE = 13.5897;   // the tutorial's, J
     fs::create_directories(c / "postProcessing/energy/0");
@@ -245,7 +253,7 @@ TEST_CASE("energyBudget: restart segments with different columns, and the eddy-v
 // silent when they do not.
 TEST_CASE("energyBudget: the summary names a closure gap above 1 % of dE", "[apps][energyBudget]")
 {
-    const fs::path c = copyTutorial("heaveSloshing2D", "budgetGap");
+    const fs::path c = setUpHeave("budgetGap");
     const double dE = 13.5897;   // the tutorial's, J
     auto summaryFor = [&](double gapOverDE) {
         // WNF = t J/s goes into QN; QN misses it by gapOverDE dE at the end, so QNresidual = -WNF.

@@ -1,6 +1,7 @@
 # The bad-input table: every application on malformed and hostile input. badInput.table lists
 # the rows; each becomes its own CTest test "badInput: <name>" run by badInputCase.
 add_executable(badInputCase badInputCase.cpp inputTable.cpp caseBreakers.cpp folderSnapshot.cpp)
+target_link_libraries(badInputCase PRIVATE hdf5::hdf5)
 set_target_properties(badInputCase PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(badInputCase PRIVATE
   SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,6 +1,8 @@
 // Preparing, breaking and running the table's case (caseBreakers.hpp).
 #include "caseBreakers.hpp"
 
+#include <hdf5.h>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -148,6 +150,13 @@ Breakage breakCase(const fs::path& caseDir, const std::string& actions, const fs
             fs::copy_file(basesDir / "tank3D" / "0" / "particles.h5", caseDir / file,
                           fs::copy_options::overwrite_existing);
             describe(file + " replaced by a 3D case's");
+        } else if (action == "oldFormat") {
+            // A particle file as sphFoam wrote it before time folders described their case.
+            const std::string file = next(action);
+            const hid_t h5 = H5Fopen((caseDir / file).c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+            if (h5 < 0 || H5Adelete(h5, "caseFormat") < 0 || H5Fclose(h5) < 0)
+                throw std::runtime_error("oldFormat: cannot remove attribute 'caseFormat' of " + file);
+            describe(file + " without its case description");
         } else if (action == "readOnly") {
             b.readOnly = true;
             describe("case made unwritable (chmod -R a-w)");

@@ -185,10 +185,10 @@ TEST_CASE("vorticityField: walls enter with the solver's ghost velocity (no-slip
 {
     // u = (0.1, 0) m/s everywhere in a tank, dx = 0.01 m. The renormalised gradient is linear in
     // u_j - u_i, and the fluid pairs give 0, so omega of the first layer above the floor is
-    // proportional to u_wall - U: no-slip ghosts (-u~ = (-0.1, 0)) give exactly twice what walls at
-    // rest (u = 0, what vorticityField reads without caseSetupDict, and wrote before) give, with
-    // omega_z = -du_x/dy < 0. Free-slip ghosts show (0.1, 0) below the floor, so away from the side
-    // walls (whose ghosts reverse u_x) every particle has omega = 0.
+    // proportional to u_wall - U: no-slip ghosts (-u~ = (-0.1, 0)) give omega_z = -du_x/dy < 0.
+    // Free-slip ghosts show (0.1, 0) below the floor, so away from the side walls (whose ghosts
+    // reverse u_x) every particle has omega = 0. The walls come from the time folder's case
+    // description: without system/caseSetupDict the result is the same to the bit.
     const sphTest::SmallCase tank{2, 0.01, "min (0 0); max (0.2 0.2);",
                                   "shape box; min (0 0); max (0.2 0.1); velocity (0.1 0);", true, "(0 -9.81)"};
     const fs::path c = sphTest::makeCase(tank, "vortWallRule");
@@ -217,11 +217,11 @@ TEST_CASE("vorticityField: walls enter with the solver's ghost velocity (no-slip
     const double noSlip = firstLayer("");
     const double freeSlip = firstLayer(" -set wallVelocity=freeSlip");
     fs::rename(c / "system" / "caseSetupDict", c / "system" / "caseSetupDict.off");
-    const double atRest = firstLayer("");
-    INFO("first-layer omega_z: no-slip " << noSlip << ", free-slip " << freeSlip << ", walls at rest " << atRest
-                                         << " 1/s");
-    CHECK(atRest < -1.0);
-    CHECK(noSlip == Approx(2.0 * atRest).epsilon(1e-12));
+    const double withoutSetupDict = firstLayer("");
+    INFO("first-layer omega_z: no-slip " << noSlip << ", free-slip " << freeSlip << ", without caseSetupDict "
+                                         << withoutSetupDict << " 1/s");
+    CHECK(noSlip < -2.0);
+    CHECK(withoutSetupDict == noSlip);
     CHECK(std::abs(freeSlip) < 1e-9);
     fs::remove_all(c.parent_path());
 }

@@ -4,10 +4,13 @@
 #include "case/caseDirectory.hpp"
 #include "case/commandLine.hpp"
 #include "case/overrides.hpp"
+#include "case/timeFolders.hpp"
+#include "io/particleFile.hpp"
 #include "io/timeFolderWriter.hpp"
 #include "models/schemeSettings.hpp"
 #include "physics/fluidProperties.hpp"
 #include "physics/motionSettings.hpp"
+#include "setup/caseDescriptionOfSetup.hpp"
 #include "setup/initialState.hpp"
 
 #include <iostream>
@@ -34,10 +37,33 @@ template <int D> int setUp(const sph::CommandLine& cl, const Dictionaries& dicts
     info.dimension = D;
     info.dx = setup.dx;
     info.model = schemes.model;
+    info.description = sph::describeCase<D>(setup, schemes.hdx, fluid.g);
     sph::io::writeTimeFolder<D>(caseDir, particles, info, !cl.noVTK());
     sph::printSummary(std::cout, summary, D);
     std::cout << "Wrote " << (caseDir.root() / "0").string() << "/particles.h5"
               << (cl.noVTK() ? "" : ", particles.vtp and " + caseDir.pvdFile().filename().string()) << '\n';
+    return 0;
+}
+
+// -upgrade: the case description of system/caseSetupDict added to every time folder that has
+// none (folders written before time folders described their case); the particles are kept.
+template <int D> int upgrade(const sph::CommandLine& cl, const Dictionaries& dicts)
+{
+    const sph::CaseDirectory caseDir(cl.caseDir());
+    const auto setup = sph::readSetupSettings<D>(dicts.setup);
+    const auto fluid = sph::readFluidProperties<D>(dicts.physical);
+    const auto schemes = sph::readSchemeSettings(dicts.schemes);
+    const sph::CaseDescription description = sph::describeCase<D>(setup, schemes.hdx, fluid.g);
+    int upgraded = 0;
+    for (const sph::TimeFolder& t : sph::listTimeFolders(caseDir.root())) {
+        const auto file = t.path / "particles.h5";
+        if (!std::filesystem::exists(file)) continue;
+        if (sph::io::readParticleFileHeader(file).description) continue;
+        sph::io::writeCaseDescription(file, description);
+        std::cout << "Added the case description to " << t.name << "/particles.h5\n";
+        ++upgraded;
+    }
+    std::cout << upgraded << " time folder" << (upgraded == 1 ? "" : "s") << " upgraded\n";
     return 0;
 }
 
@@ -50,6 +76,8 @@ int main(int argc, char** argv)
                             "Fills the tank of system/caseSetupDict with particles on a lattice of spacing dx, adds\n"
                             "the wall layers, sets the initial fields and writes the time folder 0/.",
                             {.timeSelection = false, .noVTK = true});
+        cl.options().add_options()("upgrade", "add the case description to existing time folders that lack it "
+                                              "(written by an older sphFoam) instead of writing 0/");
         if (!cl.parse(argc, argv)) return 0;
         const sph::CaseDirectory caseDir(cl.caseDir());
         Dictionaries dicts{caseDir.read("system/caseSetupDict"), caseDir.read("constant/physicalProperties"),
@@ -59,6 +87,7 @@ int main(int argc, char** argv)
                                              {"sphSchemes", &dicts.schemes, sph::schemeSettingsKeys()},
                                              {"motionProperties", &dicts.motion, sph::motionSettingsKeys()}});
         const int dimension = sph::readSetupDimension(dicts.setup);
+        if (cl.values().count("upgrade")) return dimension == 2 ? upgrade<2>(cl, dicts) : upgrade<3>(cl, dicts);
         return dimension == 2 ? setUp<2>(cl, dicts) : setUp<3>(cl, dicts);
     });
 }

@@ -1,9 +1,10 @@
 // dE and its inputs from the case dictionaries (referenceEnergy.hpp).
 #include "referenceEnergy.hpp"
 
+#include "case/timeFolders.hpp"
 #include "core/error.hpp"
+#include "io/particleFile.hpp"
 #include "physics/motionSettings.hpp"
-#include "setup/setupSettings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,39 +23,24 @@ double ReferenceEnergy::dE() const
 
 namespace {
 
-// L, H, W of the tank from the case set-up (see the header).
-template <int D> void lengthsFromSetup(const Dictionary& setupDict, const Vec<D>& g, ReferenceEnergy& r)
+// L, H, W of the tank from the case description of the latest time folder (caseSetup computed
+// them from its set-up: core/caseDescription.hpp).
+void lengthsFromCase(const CaseDirectory& caseDir, ReferenceEnergy& r)
 {
-    const SetupSettings<D> s = readSetupSettings<D>(setupDict);
-    int up = D - 1;   // the axis along -g
-    if (g.norm() > 0.0) g.cwiseAbs().maxCoeff(&up);
-    const int length = up == 0 ? 1 : 0;
-    r.L = s.domainMax[length] - s.domainMin[length];
-    r.W = 1.0;
-    if constexpr (D == 3) {
-        const int width = 3 - up - length;
-        r.W = s.domainMax[width] - s.domainMin[width];
-    }
-    const bool upwards = g.norm() > 0.0 ? g[up] < 0.0 : true;
-    double top = -std::numeric_limits<double>::infinity();
-    for (const RegionSpec<D>& region : s.regions) {
-        if (region.shape != RegionSpec<D>::Shape::box)
-            throw Error(s.file + " line " + std::to_string(region.line) + ": region '" + region.name +
-                        "' is not a box, so the fluid height H of dE cannot be taken from it; give it as "
-                        "`energyBudget { H ...; }` in system/energyBudgetDict");
-        top = std::max(top, upwards ? region.max[up] : -region.min[up]);
-    }
-    if (s.regions.empty()) throw Error(s.file + ": no fluid regions, so the fluid height H of dE is unknown");
-    r.H = upwards ? top - s.domainMin[up] : s.domainMax[up] + top;
-}
-
-Vec<3> gravity3(const Dictionary& physical, int dimension)
-{
-    Vec<3> g = Vec<3>::Zero();
-    if (!physical.found("g")) return g;
-    const std::vector<double> v = physical.get<std::vector<double>>("g");
-    for (int a = 0; a < std::min<int>(dimension, static_cast<int>(v.size())); ++a) g[a] = v[static_cast<std::size_t>(a)];
-    return g;
+    const std::vector<TimeFolder> folders = listTimeFolders(caseDir.root());
+    if (folders.empty())
+        throw Error("no time folder in case '" + caseDir.root().string() + "', so the tank's L, H, W of dE are unknown; "
+                    "run caseSetup, or give `energyBudget { L ...; H ...; W ...; }` in system/energyBudgetDict");
+    const std::string name = folders.back().name + "/particles.h5";
+    const io::ParticleFileHeader header = io::readParticleFileHeader(folders.back().path / "particles.h5");
+    const CaseDescription& c = requireCaseDescription(header.description, name);
+    r.L = c.tankLength;
+    r.W = c.tankWidth;
+    r.H = c.fluidHeight;
+    if (!std::isfinite(r.H))
+        throw Error(name + " gives no fluid height H for dE (the set-up's fluid regions are not all boxes); give it as "
+                           "`energyBudget { H ...; }` in system/energyBudgetDict");
+    r.lengthsFrom = name;
 }
 
 } // namespace
@@ -71,22 +57,22 @@ ReferenceEnergy readReferenceEnergy(const CaseDirectory& caseDir)
     const Dictionary& b = hasBudget ? budgetFile.subDict("energyBudget") : empty;
     if (hasBudget) b.checkKnownKeys({"L", "H", "W", "amplitude", "frequency"});
 
-    const bool needSetup = !(b.found("L") && b.found("H") && b.found("W"));
-    if (needSetup) {
-        const Dictionary setup = caseDir.read("system/caseSetupDict");
-        const int dimension = readSetupDimension(setup);
-        const Vec<3> g = gravity3(physical, dimension);
-        if (dimension == 2) lengthsFromSetup<2>(setup, Vec<2>(g[0], g[1]), r);
-        else lengthsFromSetup<3>(setup, g, r);
-        r.lengthsFrom = "system/caseSetupDict";
+    const bool needCase = !(b.found("L") && b.found("H") && b.found("W"));
+    if (needCase) {
+        ReferenceEnergy fromCase;
+        lengthsFromCase(caseDir, fromCase);
+        r.L = fromCase.L;
+        r.H = fromCase.H;
+        r.W = fromCase.W;
+        r.lengthsFrom = fromCase.lengthsFrom;
     } else {
         r.lengthsFrom = "system/energyBudgetDict";
     }
     if (b.found("L")) r.L = b.get<double>("L");
     if (b.found("H")) r.H = b.get<double>("H");
     if (b.found("W")) r.W = b.get<double>("W");
-    if (hasBudget && (b.found("L") || b.found("H") || b.found("W")) && needSetup)
-        r.lengthsFrom = "system/energyBudgetDict and system/caseSetupDict";
+    if (hasBudget && (b.found("L") || b.found("H") || b.found("W")) && needCase)
+        r.lengthsFrom = "system/energyBudgetDict and " + r.lengthsFrom;
 
     const MotionSettings motion = readMotionSettings(caseDir.readOptional("constant/motionProperties"));
     if (motion.type == "heave") {

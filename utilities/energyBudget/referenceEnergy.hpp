@@ -3,9 +3,10 @@
 //   rho0      constant/physicalProperties
 //   A, Omega  constant/motionProperties, type heave: amplitude and 2 pi frequency
 //   L, H, W   system/energyBudgetDict `energyBudget { L ...; H ...; W ...; }` when given (each key
-//             optional), otherwise from system/caseSetupDict: L = domain extent along the first
-//             axis, H = fluid height = highest top of the box regions above the domain floor
-//             (along -g), W = 1 m in 2D, the extent along the remaining horizontal axis in 3D.
+//             optional), otherwise the case description of the latest time folder (caseSetup
+//             wrote them: L = domain extent along the first horizontal axis, H = fluid height =
+//             highest top of the box regions above the floor (along -g), W = 1 m in 2D, the
+//             extent along the remaining horizontal axis in 3D).
 // The dictionary may also give `amplitude` and `frequency` (cases without heave motion).
 #pragma once
 #include "case/caseDirectory.hpp"
@@ -16,7 +17,7 @@ namespace sph::budget {
 
 struct ReferenceEnergy {
     double rho0 = 0.0, L = 0.0, H = 0.0, W = 0.0, amplitude = 0.0, frequency = 0.0;
-    std::string lengthsFrom;   // "system/energyBudgetDict" or "system/caseSetupDict"
+    std::string lengthsFrom;   // "system/energyBudgetDict" or "<time>/particles.h5"
     std::string motionFrom;    // "constant/motionProperties" or "system/energyBudgetDict"
 
     [[nodiscard]] double omega() const;

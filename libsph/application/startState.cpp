@@ -1,0 +1,58 @@
+// The start of a run (startState.hpp).
+#include "application/startState.hpp"
+
+#include "case/timeMatch.hpp"
+#include "case/timeName.hpp"
+#include "core/error.hpp"
+#include "io/particleFile.hpp"
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+TimeFolder startFolder(const CaseDirectory& caseDir, const ControlSettings& control)
+{
+    const std::vector<TimeFolder> folders = listTimeFolders(caseDir.root());
+    if (folders.empty())
+        throw Error("no time folder with particles.h5 in case '" + caseDir.root().string() + "'; run caseSetup first");
+    const TimeFolder* start = control.startFrom == "latestTime" ? &folders.back() : nullptr;
+    for (const TimeFolder& f : folders)
+        if (!start && sameTime(f.time, control.startTime)) start = &f;
+    if (!start)
+        throw Error("system/controlDict: startTime " + timeName(control.startTime) + " has no time folder with particles.h5");
+    const fs::path file = start->path / "particles.h5";
+    if (!fs::exists(file))
+        throw Error(file.string() + ": no such file: time folder " + start->name +
+                    " is incomplete (sphFoam does not write such folders); remove it, or run caseSetup if it is 0");
+    return *start;
+}
+
+int startDimension(const CaseDirectory& caseDir, const TimeFolder& start)
+{
+    const fs::path file = start.path / "particles.h5";
+    const io::ParticleFileHeader header = io::readParticleFileHeader(file);
+    const CaseDescription& description = requireCaseDescription(header.description, start.name + "/particles.h5");
+    const fs::path setUp = caseDir.root() / "0" / "particles.h5";
+    if (start.name != "0" && fs::exists(setUp)) {
+        const io::ParticleFileHeader zero = io::readParticleFileHeader(setUp);
+        const CaseDescription& original = requireCaseDescription(zero.description, "0/particles.h5");
+        if (const std::string d = geometryDifference(description, original); !d.empty())
+            throw Error(start.name + "/particles.h5 is not a state of the case set up in 0/particles.h5 (" + d +
+                        "); remove the folder, or rerun caseSetup");
+    }
+    return header.dimension;
+}
+
+template <int D> StartState<D> readStartState(const TimeFolder& start)
+{
+    StartState<D> s;
+    const fs::path file = start.path / "particles.h5";
+    s.particles = io::readParticleFile<D>(file, s.info);
+    s.description = requireCaseDescription(s.info.description, start.name + "/particles.h5");
+    return s;
+}
+
+template StartState<2> readStartState<2>(const TimeFolder&);
+template StartState<3> readStartState<3>(const TimeFolder&);
+
+} // namespace sph

@@ -1,0 +1,29 @@
+// Where a run starts: the time folder (latestTime or startTime), its state and the case it
+// describes, checked against the set-up in 0/ so that a folder of another case is refused.
+#pragma once
+#include "case/caseDirectory.hpp"
+#include "case/timeFolders.hpp"
+#include "core/caseDescription.hpp"
+#include "core/particleSet.hpp"
+#include "solver/controlSettings.hpp"
+
+namespace sph {
+
+// The folder to start from: the latest one, or the one at startTime. A time folder is complete
+// or absent when sphFoam writes it (io/stagedFolder.hpp), so one without particles.h5 was made
+// or damaged by hand: it stops the run rather than being passed over.
+[[nodiscard]] TimeFolder startFolder(const CaseDirectory& caseDir, const ControlSettings& control);
+
+// The dimension of the start folder's state, after checking that its case description exists
+// and describes the same case as 0/particles.h5 (when the start is a later folder).
+[[nodiscard]] int startDimension(const CaseDirectory& caseDir, const TimeFolder& start);
+
+template <int D> struct StartState {
+    StateInfo info;
+    ParticleSet<D> particles;
+    CaseDescription description;
+};
+
+template <int D> [[nodiscard]] StartState<D> readStartState(const TimeFolder& start);
+
+} // namespace sph
