@@ -60,4 +60,15 @@ if(SPH_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-install(DIRECTORY etc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sphFoam/etc)
+# The etc folder (RunFunctions, plot scripts, python, reference data) in P/share/sphFoam/etc and
+# sphFoamEtc, which prints it, in P/bin: the applications and tutorials find it from their own
+# location, never from the source tree. The scripts that build from a checkout stay out.
+install(DIRECTORY etc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sphFoam/etc USE_SOURCE_PERMISSIONS
+        PATTERN build EXCLUDE PATTERN sanitizeTests EXCLUDE PATTERN sanitizers EXCLUDE
+        PATTERN installDependencies EXCLUDE PATTERN sphFoamEtc EXCLUDE)
+install(PROGRAMS etc/sphFoamEtc DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The build tree has the same layout, so one lookup rule serves both: build/bin/sphFoamEtc and
+# build/share/sphFoam/etc, a link to etc/ (edits to the scripts apply without a rebuild).
+configure_file(etc/sphFoamEtc ${PROJECT_BINARY_DIR}/bin/sphFoamEtc COPYONLY)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/sphFoam)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/etc ${PROJECT_BINARY_DIR}/share/sphFoam/etc SYMBOLIC)
