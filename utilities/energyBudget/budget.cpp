@@ -167,14 +167,15 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
 
 namespace {
 
-fs::path plotScript()
+// The toolkit's etc folder, by the rule of etc/sphFoamEtc: $SPH_ETC when set, else
+// share/sphFoam/etc beside the folder of this executable (an install prefix P: P/bin ->
+// P/share/sphFoam/etc; the build tree: build/bin -> build/share/sphFoam/etc, a link to etc/).
+fs::path etcFolder()
 {
-    if (const char* root = std::getenv("SPH_ROOT")) {
-        const fs::path p = fs::path(root) / "etc/plot/energyBudget.py";
-        if (fs::exists(p)) return p;
-    }
-    const fs::path p = fs::path(SPH_SOURCE_DIR) / "etc/plot/energyBudget.py";
-    return fs::exists(p) ? p : fs::path();
+    if (const char* etc = std::getenv("SPH_ETC"); etc && *etc) return fs::path(etc);
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path() : exe.parent_path().parent_path() / "share/sphFoam/etc";
 }
 
 std::string quoted(const std::string& s)
@@ -188,18 +189,22 @@ std::string quoted(const std::string& s)
 
 bool plot(std::ostream& os, const std::vector<std::string>& arguments, const fs::path& png)
 {
-    const char* python = "/usr/bin/python3";
-    const fs::path script = plotScript();
-    if (script.empty()) {
-        os << "Skipping the plot: etc/plot/energyBudget.py not found (set SPH_ROOT to the toolkit's source folder)\n";
+    const fs::path etc = etcFolder();
+    const fs::path script = etc / "plot/energyBudget.py";
+    if (etc.empty() || !fs::exists(script)) {
+        os << "Skipping the plot: " << script.string()
+           << " not found (set SPH_ETC to the toolkit's etc folder, share/sphFoam/etc of an install)\n";
         return false;
     }
-    if (!fs::exists(python) || std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0) {
-        os << "Skipping the plot: /usr/bin/python3 with matplotlib (python3-matplotlib) is needed for "
+    // etc/python decides the interpreter (SPH_PYTHON, else Debian's python3, else python3 on PATH).
+    const std::string python = quoted((etc / "python").string());
+    if (std::system((python + " -c 'import matplotlib' > /dev/null 2>&1").c_str()) != 0) {
+        os << "Skipping the plot: etc/python (SPH_PYTHON, else /usr/bin/python3) has no matplotlib "
+              "(python3-matplotlib), needed for "
            << png.filename().string() << '\n';
         return false;
     }
-    std::string command = std::string(python) + " " + quoted(script.string()) + " " + quoted(png.string());
+    std::string command = python + " " + quoted(script.string()) + " " + quoted(png.string());
     for (const std::string& a : arguments) command += " " + quoted(a);
     command += " 2>&1";
     if (std::system(command.c_str()) != 0) throw Error("the plot script failed: " + command);

@@ -39,8 +39,8 @@ std::filesystem::path writeBudget(const std::filesystem::path& caseRoot, const B
 // The summary: dE and its inputs, the dissipated fractions at the end, a table per heave period.
 void printSummary(std::ostream& os, const std::string& caseName, const Budget& b, const ReferenceEnergy& ref);
 
-// Runs etc/plot/energyBudget.py with /usr/bin/python3 when matplotlib is available; otherwise
-// prints why it skipped. Returns true when a PNG was written.
+// Runs etc/plot/energyBudget.py with etc/python (etc: $SPH_ETC, else share/sphFoam/etc beside
+// the executable's bin) when matplotlib is available; otherwise prints why it skipped. Returns true when a PNG was written.
 bool plot(std::ostream& os, const std::vector<std::string>& arguments, const std::filesystem::path& png);
 
 } // namespace sph::budget
