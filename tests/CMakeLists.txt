@@ -45,17 +45,19 @@ function(sph_sanitized_tests name labels)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
 endfunction()
 
-foreach(area core dictionary case io kernel neighbour setup operators freeSurface solver motion deltaStar riemann energy functionObjects apps utilities faults badInput)
+# Properties of a test that is a script running the applications: label app, one thread, and in
+# a sanitized build the label sanitize and the sanitizer runtime options.
+function(sph_script_test_properties name)
+  set_tests_properties(${name} PROPERTIES LABELS app ENVIRONMENT "OMP_NUM_THREADS=1")
+  if(SPH_SANITIZE)
+    sph_sanitizer_environment(env)
+    set_tests_properties(${name} PROPERTIES LABELS "app;sanitize" ENVIRONMENT "OMP_NUM_THREADS=1;${env}")
+  endif()
+endfunction()
+
+foreach(area core dictionary case io kernel neighbour setup operators freeSurface solver motion deltaStar riemann energy functionObjects apps utilities faults badInput
+             tutorials install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
-
-# `cmake --install build --prefix P` puts every application in P/bin, runnable from there.
-add_test(NAME "install: applications in prefix/bin run"
-  COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/testInstall' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/testInstall' > /dev/null && for app in caseSetup sphFoam vorticityField freeSurfaceExtract energyBudget; do '${CMAKE_BINARY_DIR}/testInstall/bin/'$app -help > /dev/null || exit 1; done")
-set_tests_properties("install: applications in prefix/bin run" PROPERTIES LABELS app)
-if(SPH_SANITIZE)
-  sph_sanitizer_environment(env)
-  set_tests_properties("install: applications in prefix/bin run" PROPERTIES LABELS "app;sanitize" ENVIRONMENT "${env}")
-endif()

@@ -1,0 +1,8 @@
+# `cmake --install` into a fresh prefix, then the prefix alone: no installed file names the
+# source or build tree, every application runs, and a tutorial copied elsewhere runs end to end
+# with only the prefix on PATH (also with the source tree hidden, where a mount namespace is
+# allowed). installTest.sh says how.
+set(name "install: prefix works away from the source tree")
+add_test(NAME ${name}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installTest.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+sph_script_test_properties(${name})
