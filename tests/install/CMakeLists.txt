@@ -6,3 +6,9 @@ set(name "install: prefix works away from the source tree")
 add_test(NAME ${name}
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installTest.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 sph_script_test_properties(${name})
+
+# etc/installDependencies with a fake dpkg-query and apt-get: the ParaView conflict is one line,
+# not a failure inside apt.
+set(name "install: installDependencies names the ParaView conflict")
+add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installDependenciesTest.sh ${PROJECT_SOURCE_DIR}/etc)
+sph_script_test_properties(${name})
