@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """closureGap.py CASE...: the closure gap QN - QNresidual of a run's energy object
 (postProcessing/energy/<t0>/energy.dat, one row per step), over dE = 13.59 J (the heave tank's
 rho L H (A Omega)^2 / 2; docs/sloshing.md), and how it grew: on the steps that ended with a

@@ -20,6 +20,6 @@ for model in ${MODELS:-deltaStarSPH standardSPH rhodSPH}; do
             "$bin/sphFoam" -noVTK -set "model=$model" -set "cfl=$cfl" -set "endTime=$ENDTIME" \
                 -set "writeInterval=$ENDTIME" ${SOLVER_ARGS:-} > log.sphFoam 2>&1) ||
             { echo "$case: failed: $(tail -n 1 "$case/log.sphFoam")"; continue; }
-        /usr/bin/python3 "$root/bench/sloshing/closureGap.py" "$case"
+        "$root/etc/python" "$root/bench/sloshing/closureGap.py" "$case"
     done
 done

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """enstrophyNearWall.py CASE...: where the enstrophy power P_omega of a 2D sloshing run comes from.
 
 Recomputes, from each written state <case>/<time>/particles.h5 (t > 0), the energy object's
@@ -10,7 +10,7 @@ others, and gives the laminar part (nu alone) of each. The written states sample
 integral is estimated as the mean over the states times the last time, beside the energy log's
 integrated Qomega and QV (postProcessing/energy/<t0>/energy.dat) for comparison.
 
-    /usr/bin/python3 bench/sloshing/enstrophyNearWall.py CASE [CASE ...]
+    etc/python bench/sloshing/enstrophyNearWall.py CASE [CASE ...]
 
 Needs numpy, scipy, h5py; rho0 and nu from constant/physicalProperties; 2D, hdx = 2."""
 import pathlib

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """gapAlongRun.py CASE...: the closure gap (QN - QNresidual)/dE and WNF/dE of several runs of the
 heave tank at the same times (every 0.025 s up to the shortest run's last time, and that time), from
 their energy logs (postProcessing/energy/<t0>/energy.dat, restart segments joined by energyBudget's

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Convergence of the heave budget with resolution, per model, from summarise.py --csv rows.
 
-    /usr/bin/python3 bench/sloshing/plotConvergence.py OUT.png CSV [CSV ...]
+    etc/python bench/sloshing/plotConvergence.py OUT.png CSV [CSV ...]
 
 Three panels over the 2D runs of the CSV files (rows of one endTime; the first file's endTime is
 taken when they differ): Qtotal/dE against N = H/dx, the enstrophy dissipation away from the walls

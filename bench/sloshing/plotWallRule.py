@@ -1,9 +1,9 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Enstrophy dissipation of the five models with no-slip and free-slip walls (the source's Fig. 3
 for each wall rule): Qomega/dE against t/T, solid, and its part away from the walls
 (Qomega - Qomega_wall)/dE, dashed, one panel per wall rule, from each run's energy log.
 
-    /usr/bin/python3 bench/sloshing/plotWallRule.py N NOSLIP_WORK FREESLIP_WORK OUT.png
+    etc/python bench/sloshing/plotWallRule.py N NOSLIP_WORK FREESLIP_WORK OUT.png
 
 NOSLIP_WORK, FREESLIP_WORK: bench/sloshing/runModels.sh work folders with the runs
 heaveSloshing2D-<model>-N<N> (energy logs of commit d6892aa or later, with Qomega_wall)."""

@@ -1,9 +1,9 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Table of the five-model heave study (bench/sloshing/runModels.sh) as Markdown rows.
 
-    /usr/bin/python3 bench/sloshing/summarise.py [WORK]      (WORK: default bench/sloshing/runs)
-    /usr/bin/python3 bench/sloshing/summarise.py --enstrophy [WORK]
-    /usr/bin/python3 bench/sloshing/summarise.py --csv [--cfl X] [WORK]   (rows for plotConvergence.py)
+    etc/python bench/sloshing/summarise.py [WORK]      (WORK: default bench/sloshing/runs)
+    etc/python bench/sloshing/summarise.py --enstrophy [WORK]
+    etc/python bench/sloshing/summarise.py --csv [--cfl X] [WORK]   (rows for plotConvergence.py)
 
 With --enstrophy the table is the split of the enstrophy dissipation instead: QV, Qomega, its part
 next to walls Qomega_wall (energyBudget prints it for logs of commit d6892aa and later) and the rest

@@ -1,6 +1,6 @@
 """The stability matrix of bench/stability/run.sh as markdown (the tables of docs/stability.md).
 
-usage: /usr/bin/python3 bench/stability/analyse.py [--pictures]   (STAB_WORK: the runs, default bench/stability/runs)
+usage: etc/python bench/stability/analyse.py [--pictures]   (STAB_WORK: the runs, default bench/stability/runs)
 
 Per case and model: survived or failed (with the time reached and the solver's message), the
 volume error max |sum m/rho / V0 - 1| over the run and the mass change (conservation function

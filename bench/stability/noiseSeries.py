@@ -1,6 +1,6 @@
 """Pressure noise of a stability run at every written state, not only the last one.
 
-usage: /usr/bin/python3 bench/stability/noiseSeries.py CASE [CASE ...]
+usage: etc/python bench/stability/noiseSeries.py CASE [CASE ...]
 
 CASE is a case folder of bench/stability/run.sh (it holds case.info with dx and pref). The noise
 of one state is analyse.py's: RMS of p minus its kernel-weighted linear least-squares fit over

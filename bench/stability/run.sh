@@ -4,7 +4,7 @@
 #
 #   nohup bench/stability/run.sh > bench/stability/runs/run.log 2>&1 &
 #   CASES="hydrostatic100k damBreak" MODELS=deltaSPH bench/stability/run.sh
-#   /usr/bin/python3 bench/stability/analyse.py > docs/stability.md
+#   etc/python bench/stability/analyse.py > docs/stability.md
 #
 # Cases (2D; "N" is H/dx):
 #   hydrostatic100k    still water, H/dx 10, 100 000 steps (long-time tensile and wall stability)

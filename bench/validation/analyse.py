@@ -1,7 +1,7 @@
 """Analysis of the validation runs of bench/validation/{hydrostatic,damBreak}.sh.
 
-usage: /usr/bin/python3 bench/validation/analyse.py [hydrostatic] [buchner] [front]   (default: all three)
-       /usr/bin/python3 bench/validation/analyse.py taylorGreen | patch | drop | standingWave   (cases.py;
+usage: etc/python bench/validation/analyse.py [hydrostatic] [buchner] [front]   (default: all three)
+       etc/python bench/validation/analyse.py taylorGreen | patch | drop | standingWave   (cases.py;
        their runs default to bench/validation/runs-cases)
 Environment: VAL_WORK (the runs, default bench/validation/runs), VAL_OUT (PNG folder, default docs/validation),
 VAL_MODELS (the models, default "standardSPH deltaSPH").

@@ -1,8 +1,8 @@
 """Analysis of the classic validation cases: Taylor-Green vortex, rotating square patch, elliptic
 drop and standing wave (bench/validation/{taylorGreen,patch,drop,standingWave}.sh).
 
-usage: /usr/bin/python3 bench/validation/analyse.py [taylorGreen] [patch] [drop] [standingWave]
-   or: /usr/bin/python3 bench/validation/cases.py   [taylorGreen] [patch] [drop] [standingWave]
+usage: etc/python bench/validation/analyse.py [taylorGreen] [patch] [drop] [standingWave]
+   or: etc/python bench/validation/cases.py   [taylorGreen] [patch] [drop] [standingWave]
 Environment: VAL_WORK (the runs, default bench/validation/runs-cases), VAL_OUT (PNG folder,
 default docs/validation). Prints the markdown tables of docs/validation.md; a case that is
 missing, unfinished or failed gets a row saying so, never numbers.

@@ -8,7 +8,7 @@
 #           2a/dx = 25 50 100, to T = t sqrt(2g/a) = 3.5 (endTime 0.433 s).
 #
 #   bench/validation/damBreak.sh [buchner|front|all] [N ...]     (default: all, N = 25 50 100)
-#   then: /usr/bin/python3 bench/validation/analyse.py buchner front
+#   then: etc/python bench/validation/analyse.py buchner front
 #
 # Environment: SPH_BIN, VAL_WORK, MODELS, OMP_NUM_THREADS as for hydrostatic.sh.
 # Cases: $VAL_WORK/buchner/<model>-N<N>, $VAL_WORK/front/<model>-N<N>; a case whose log.sphFoam

@@ -5,7 +5,7 @@
 # of that folder (<case>/fse), for every model; the solver's own flags stay in the case.
 #
 #   bench/validation/drop.sh [R/dx ...]                 (default: 40)
-#   then: /usr/bin/python3 bench/validation/analyse.py drop
+#   then: etc/python bench/validation/analyse.py drop
 #
 # Environment as common.sh; MODELS defaults to all five; SOLVER_SET adds sphFoam -set arguments
 # (e.g. SOLVER_SET="-set deltaStarSPH.pressureGradient=conservative" with its own VAL_WORK).

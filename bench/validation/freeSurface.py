@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Free-surface detection against the geometric boundary (bench/validation/freeSurface.sh).
 
-    /usr/bin/python3 bench/validation/freeSurface.py [FOLDER]     (default $VAL_WORK/freeSurface)
+    etc/python bench/validation/freeSurface.py [FOLDER]     (default $VAL_WORK/freeSurface)
 
 Prints a markdown table; the flags are the `freeSurface` dataset that freeSurfaceExtract wrote
 into the last time folder of each case.

@@ -3,7 +3,7 @@
 # geometric boundary, on still tanks and on elliptic drops, in 2D and 3D.
 #
 #   bench/validation/freeSurface.sh
-#   then: /usr/bin/python3 bench/validation/freeSurface.py [$VAL_WORK/freeSurface]
+#   then: etc/python bench/validation/freeSurface.py [$VAL_WORK/freeSurface]
 #
 # Cases ($VAL_WORK/freeSurface/<case>-<model>; environment as common.sh; MODELS default deltaSPH
 # deltaStarSPH, the first keeps the particles in lattice order, the second shifts them):

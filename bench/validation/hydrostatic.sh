@@ -3,7 +3,7 @@
 # nu = 1e-6): standardSPH and deltaSPH at H/dx = 20, 40, 80, each for at least 20 000 steps.
 #
 #   bench/validation/hydrostatic.sh [H/dx ...]         (default: 20 40 80)
-#   then: /usr/bin/python3 bench/validation/analyse.py hydrostatic
+#   then: etc/python bench/validation/analyse.py hydrostatic
 #
 # Environment: SPH_BIN (bin folder, default <repo>/build/bin), VAL_WORK (work folder, default
 # bench/validation/runs), MODELS (default "standardSPH deltaSPH"), OMP_NUM_THREADS (default 2).

@@ -3,7 +3,7 @@
 # round, c0 = 10 omega L) for two turns (t = 4 pi), the five models at L/dx = 40.
 #
 #   bench/validation/patch.sh [L/dx ...]                (default: 40)
-#   then: /usr/bin/python3 bench/validation/analyse.py patch
+#   then: etc/python bench/validation/analyse.py patch
 #
 # Environment as common.sh; MODELS defaults to all five. ENDTIME overrides the end time.
 # Cases: $VAL_WORK/patch/<model>-N<L/dx>.

@@ -10,7 +10,7 @@ particle's gradient. Among fluid particles the pair flux is antisymmetric, so on
 change the volume sum_i m_i / rho_i; the script prints that change, d/dt sum m_i / rho_i, split by
 the wall particle's place: the floor, and the side walls in bands of height.
 
-    /usr/bin/python3 bench/validation/riemannWallSource.py CASE [CASE ...] [--c0 31.3] [--rho0 1000]
+    etc/python bench/validation/riemannWallSource.py CASE [CASE ...] [--c0 31.3] [--rho0 1000]
 
 Every written time except 0 is one sample; the table gives the mean over the samples and their
 standard deviation. A negative number is a volume source (density taken out of the fluid).

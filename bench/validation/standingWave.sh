@@ -3,7 +3,7 @@
 # to t = 10 (2.8 periods), the five models at H/dx = 25 and 50.
 #
 #   bench/validation/standingWave.sh [H/dx ...]         (default: 25 50)
-#   then: /usr/bin/python3 bench/validation/analyse.py standingWave
+#   then: etc/python bench/validation/analyse.py standingWave
 #
 # Environment as common.sh; MODELS defaults to all five; ENDTIME overrides the end time (the
 # H/dx = 50 runs of docs/validation.md use ENDTIME=7.5, two periods). Cases: $VAL_WORK/standingWave/<model>-N<H/dx>.

@@ -3,7 +3,7 @@
 # for the five models at L/dx = 50 and 100 (coarse first).
 #
 #   bench/validation/taylorGreen.sh [L/dx ...]          (default: 50 100)
-#   then: /usr/bin/python3 bench/validation/analyse.py taylorGreen
+#   then: etc/python bench/validation/analyse.py taylorGreen
 #
 # Environment as the other scripts (common.sh): SPH_BIN, VAL_WORK, OMP_NUM_THREADS; MODELS
 # defaults to all five. Cases: $VAL_WORK/taylorGreen/<model>-N<L/dx>.

@@ -1,4 +1,4 @@
-"""Plots of energyBudget (utilities/energyBudget): run by the utility with /usr/bin/python3.
+"""Plots of energyBudget (utilities/energyBudget): run by the utility with etc/python.
 
 energyBudget.py OUT.png [--period T] energyBudget.dat
     the normalised budget of one case: EK, EP, WNF, QV, Qomega, QN, QNresidual, Qtotal over dE
