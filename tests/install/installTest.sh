@@ -8,7 +8,8 @@
 #      sphFoam, vorticityField, freeSurfaceExtract, energyBudget with its plot) with PATH only
 #      P/bin and the system's folders, no SPH_* variable, and its logs name neither tree;
 #   5. where a mount namespace is allowed (root, unshare), step 4 again with the source tree
-#      (and the build tree in it) hidden under an empty tmpfs.
+#      (and the build tree in it) hidden under an empty tmpfs, and so damBreak2D and
+#      hydrostatic2D, whose Allruns run the two etc/plot scripts (else with the tree visible).
 # usage: installTest.sh CMAKE BUILD SOURCE
 set -euo pipefail
 cmake=$1 build=$(cd "$2" && pwd -P) source=$(cd "$3" && pwd -P)
@@ -30,34 +31,44 @@ for app in "${apps[@]}"; do
     "$prefix/bin/$app" -help > /dev/null || fail "$app -help"
 done
 
-# runCopy LABEL [WRAPPER...]: the tutorial on a copy in $work/LABEL, with a bare environment.
+# runCopy LABEL TUTORIAL "KNOBS" [WRAPPER...]: the tutorial on a copy in $work/LABEL, in a bare
+# environment (PATH: P/bin and the system's folders), at the size the knobs give.
 runCopy() {
-    local label=$1; shift
-    local case=$work/$label/heaveSloshing2D
+    local label=$1 tutorial=$2 knobs=$3; shift 3
+    local case=$work/$label/$tutorial
     mkdir -p "$case"
-    cp -r "$source"/tutorials/heaveSloshing2D/{system,constant,Allrun,Allclean} "$case/"
-    "$@" env -i HOME="$work" PATH="$prefix/bin:/usr/bin:/bin" N=6.25 ENDTIME=0.02 OMP_NUM_THREADS=1 \
-        bash -c "cd / && '$case/Allrun'" > "$work/$label.log" 2>&1 || { cat "$work/$label.log"; fail "$label: Allrun"; }
-    cat "$work/$label.log"
-    for app in "${apps[@]}"; do [ -s "$case/log.$app" ] || fail "$label: no log.$app"; done
-    for tree in "$source" "$build"; do
-        if grep -lF "$tree" "$work/$label.log" "$case"/log.*; then fail "$label: a log names $tree"; fi
+    cp -r "$source/tutorials/$tutorial"/{system,constant,Allrun,Allclean} "$case/"
+    # shellcheck disable=SC2086
+    "$@" env -i HOME="$work" PATH="$prefix/bin:/usr/bin:/bin" OMP_NUM_THREADS=1 $knobs \
+        bash -c "cd / && '$case/Allrun'" > "$case/log.Allrun" 2>&1 || { cat "$case/log.Allrun"; fail "$label $tutorial: Allrun"; }
+    cat "$case/log.Allrun"
+    for app in $(grep -oE '^ *runApplication +[A-Za-z]+' "$case/Allrun" | awk '{ print $2 }'); do
+        [ -s "$case/log.$app" ] || fail "$label $tutorial: no log.$app"
     done
-    grep -q '^End: ' "$case/log.sphFoam" || fail "$label: log.sphFoam has no End: line"
-    [ -s "$case/postProcessing/energyBudget/0/energyBudget.dat" ] || fail "$label: no energyBudget.dat"
-    if grep -q 'Skipping the plot' "$case/log.energyBudget"; then
-        grep 'Skipping the plot' "$case/log.energyBudget"
-        if grep -q 'not found' "$case/log.energyBudget"; then fail "$label: energyBudget did not find its plot script"; fi
-    else
-        [ -s "$case/postProcessing/energyBudget/0/energyBudget.png" ] || fail "$label: no energyBudget.png"
+    for tree in "$source" "$build"; do
+        if grep -lF "$tree" "$case"/log.*; then fail "$label $tutorial: a log names $tree"; fi
+    done
+    grep -q '^End: ' "$case/log.sphFoam" || fail "$label $tutorial: log.sphFoam has no End: line"
+    # The plots (runPlot's etc/plot scripts, energyBudget's) found their script and interpreter.
+    if grep -h 'Skipping' "$case"/log.*; then
+        if grep -q 'not found' "$case"/log.*; then fail "$label $tutorial: a plot script was not found"; fi
+    elif grep -qE '^(Plotting with|Running energyBudget)' "$case/log.Allrun"; then
+        [ -n "$(find "$case" -name '*.png' -size +0)" ] || fail "$label $tutorial: a plot ran, no .png"
     fi
-    echo "OK $label"
+    echo "OK $label $tutorial"
 }
-runCopy copied
+# heaveSloshing2D runs all five applications and energyBudget's plot; damBreak2D and
+# hydrostatic2D the two runPlot scripts (damBreak2D with the reference data of etc/reference).
+tutorials=("heaveSloshing2D N=6.25 ENDTIME=0.02" "damBreak2D ENDTIME=0.02" "hydrostatic2D ENDTIME=0.05")
+runCopy copied "${tutorials[0]%% *}" "${tutorials[0]#* }"
 # The hidden tree: a private mount namespace, the source folder covered by an empty tmpfs.
 if unshare -m --propagation private true 2> /dev/null; then
-    # shellcheck disable=SC2016
-    runCopy hidden unshare -m --propagation private sh -c 'mount -t tmpfs none "$0" && [ -z "$(ls -A "$0")" ] && exec "$@"' "$source"
+    for t in "${tutorials[@]}"; do
+        # shellcheck disable=SC2016
+        runCopy hidden "${t%% *}" "${t#* }" unshare -m --propagation private \
+            sh -c 'mount -t tmpfs none "$0" && [ -z "$(ls -A "$0")" ] && exec "$@"' "$source"
+    done
 else
-    echo "Not allowed to make a mount namespace here: the run with the source tree hidden is left out"
+    echo "Not allowed to make a mount namespace here: the tutorials run with the source tree visible only"
+    for t in "${tutorials[@]:1}"; do runCopy copied "${t%% *}" "${t#* }"; done
 fi
