@@ -3,7 +3,7 @@
 # clean, parallel tests do not collide) with the applications of BIN on PATH, at the size or end
 # time the VAR=VALUE knobs give (N=, DX=, ENDTIME=: see the Allrun); then what it wrote:
 # every step's log, its last lines, the time folders, the .pvd, the postProcessing files, and
-# that the numbers there are finite.
+# that the numbers there are finite; last, that Allclean removes all of it.
 # usage: smokeTest.sh BIN TUTORIAL WORK [VAR=VALUE ...]
 set -euo pipefail
 bin=$(cd "$1" && pwd) source=$(cd "$2" && pwd) work=$(mkdir -p "$3" && cd "$3" && pwd)
@@ -53,4 +53,8 @@ for f in $dats; do
 done
 # A plot step that ran wrote its picture.
 if grep -q '^Plotting with' log.Allrun && [ -z "$(find . -name '*.png' -size +0)" ]; then fail "a plot ran but no .png"; fi
+# Allclean leaves the case as copied.
+env PATH="$bin:$PATH" ./Allclean || fail "Allclean failed"
+left=$(ls -A | tr '\n' ' ')
+[ "$left" = "Allclean Allrun constant system " ] || fail "Allclean left: $left"
 echo "OK $name: $steps steps, $times time folders, $(echo "$dats" | wc -w) postProcessing file(s)"
