@@ -2,10 +2,14 @@
 # source or build tree, every application runs, and a tutorial copied elsewhere runs end to end
 # with only the prefix on PATH (also with the source tree hidden, where a mount namespace is
 # allowed). installTest.sh says how.
-set(name "install: prefix works away from the source tree")
-add_test(NAME ${name}
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installTest.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-sph_script_test_properties(${name})
+# Not in a sanitized build: instrumented binaries carry their source file names, and the leak
+# suppressions they need are read from the source tree.
+if(NOT SPH_SANITIZE)
+  set(name "install: prefix works away from the source tree")
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installTest.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  sph_script_test_properties(${name})
+endif()
 
 # etc/installDependencies with a fake dpkg-query and apt-get: the ParaView conflict is one line,
 # not a failure inside apt.
