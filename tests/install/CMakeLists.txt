@@ -9,6 +9,13 @@ if(NOT SPH_SANITIZE)
   add_test(NAME ${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installTest.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   sph_script_test_properties(${name})
+else()
+  # There, as before: every installed application runs (-help), with the sanitizer options.
+  set(name "install: applications in prefix/bin run")
+  set(prefix ${PROJECT_BINARY_DIR}/testInstall)
+  add_test(NAME ${name}
+    COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${prefix}' > /dev/null && for app in caseSetup sphFoam vorticityField freeSurfaceExtract energyBudget; do '${prefix}/bin/'$app -help > /dev/null || exit 1; done")
+  sph_script_test_properties(${name})
 endif()
 
 # etc/installDependencies with a fake dpkg-query and apt-get: the ParaView conflict is one line,
