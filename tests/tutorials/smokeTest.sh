@@ -31,9 +31,10 @@ steps=$(awk '/^End: / { print $2 }' log.sphFoam)
 [ "${steps:-0}" -gt 0 ] || fail "log.sphFoam has no End: line with the steps taken"
 
 # Time folders: 0 and at least one the solver wrote, each with its particles; the .pvd lists them.
-times=$(find . -maxdepth 1 -type d -regextype posix-extended -regex '\./[0-9.eE+-]+' | wc -l)
+mapfile -t folders < <(find . -maxdepth 1 -type d -regextype posix-extended -regex '\./[0-9.eE+-]+')
+times=${#folders[@]}
 [ "$times" -ge 2 ] || fail "$times time folder(s), expected 0 and a written one"
-for t in $(find . -maxdepth 1 -type d -regextype posix-extended -regex '\./[0-9.eE+-]+'); do
+for t in "${folders[@]}"; do
     [ -s "$t/particles.h5" ] || fail "no $t/particles.h5"
 done
 [ -s "$name.pvd" ] || fail "no $name.pvd"
