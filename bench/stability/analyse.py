@@ -1,6 +1,9 @@
-"""The stability matrix of bench/stability/run.sh as markdown (the tables of docs/stability.md).
+"""The stability matrix of bench/stability/run.sh as markdown (the table of docs/results/stability.md).
 
-usage: /usr/bin/python3 bench/stability/analyse.py [--pictures]   (STAB_WORK: the runs, default bench/stability/runs)
+usage: /usr/bin/python3 bench/stability/analyse.py [--pictures] [--csv]   (STAB_WORK: the runs, default bench/stability/runs)
+
+With --csv the rows are comma-separated values (the same columns), the format of
+docs/results/stability/matrix.csv; bench/results/renderTables.py writes the page's table from it.
 
 Per case and model: survived or failed (with the time reached and the solver's message), the
 volume error max |sum m/rho / V0 - 1| over the run and the mass change (conservation function
@@ -10,8 +13,9 @@ noise RMS(p - <p>) / p_ref with <p> the kernel-weighted linear least-squares fit
 neighbours at the particle (last written state), the particle disorder std(d_nn) / dx and min(d_nn) / dx
 (nearest-neighbour distance, last written state), the steps and the wall time.
 With --pictures: a PNG of the last state of every run of the cases in PICTURE_CASES and of every
-failed run, coloured by pressure, in docs/stability/.
+failed run, coloured by pressure, in docs/results/stability/.
 """
+import csv
 import math
 import os
 import re
@@ -25,7 +29,7 @@ sys.path.insert(0, os.path.join(ROOT, "etc", "plot"))
 import sphCase  # noqa: E402
 
 WORK = os.environ.get("STAB_WORK", os.path.join(HERE, "runs"))
-OUT = os.path.join(ROOT, "docs", "stability")
+OUT = os.path.join(ROOT, "docs", "results", "stability")
 MODELS = ["standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"]
 CASES = ["hydrostatic100k", "damBreak", "damBreakInviscid", "damBreakStiff", "rotatingPatch",
          "ellipticDropA0x3", "heave2g", "heaveInviscid", "heaveCoarse", "heaveFine"]
@@ -148,21 +152,32 @@ def cell(row):
     return row["status"]
 
 
+COLUMNS = ["case", "model", "result", "steps", "wall [s]", "max abs volume error", "mass change",
+           "energy residual / E_ref", "-Q_N,res / E_ref", "guard / E_ref", "p noise / p_ref", "std d_nn / dx",
+           "min d_nn / dx"]
+
+
 def main():
     pictures = "--pictures" in sys.argv
-    print("| case | model | result | steps | wall [s] | max abs volume error | mass change | "
-          "energy residual / E_ref | -Q_N,res / E_ref | guard / E_ref | p noise / p_ref | std d_nn / dx | min d_nn / dx |")
-    print("|" + "---|" * 13)
+    out = csv.writer(sys.stdout) if "--csv" in sys.argv else None
+    if out:
+        out.writerow(COLUMNS)
+    else:
+        print("| " + " | ".join(COLUMNS) + " |")
+        print("|" + "---|" * len(COLUMNS))
     for name in CASES:
         for model in MODELS:
             case = os.path.join(WORK, name, model)
             if not os.path.isdir(case):
                 continue
             r = analyse(case)
-            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                name, model, cell(r), r.get("steps", "-"), g(r.get("wall"), 3), g(r.get("volumeError")),
-                g(r.get("massError")), g(r.get("residual")), g(r.get("QNres")), g(r.get("guard")),
-                g(r.get("noise")), g(r.get("disorder")), g(r.get("dmin"))))
+            row = [name, model, cell(r), r.get("steps", "-"), g(r.get("wall"), 3), g(r.get("volumeError")),
+                   g(r.get("massError")), g(r.get("residual")), g(r.get("QNres")), g(r.get("guard")),
+                   g(r.get("noise")), g(r.get("disorder")), g(r.get("dmin"))]
+            if out:
+                out.writerow(row)
+            else:
+                print("| " + " | ".join(str(c) for c in row) + " |")
             if pictures and (name in PICTURE_CASES or r["status"] == "failed"):
                 picture(case, name, model)
 

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The stability matrix (issue 7): every model on stiff and extreme cases, then the table
-# docs/stability.md is made from the runs by analyse.py.
+# The stability matrix: every model on stiff and extreme cases; the table of
+# docs/results/stability.md is made from the runs by analyse.py.
 #
 #   nohup bench/stability/run.sh > bench/stability/runs/run.log 2>&1 &
 #   CASES="hydrostatic100k damBreak" MODELS=deltaSPH bench/stability/run.sh
-#   /usr/bin/python3 bench/stability/analyse.py > docs/stability.md
+#   /usr/bin/python3 bench/stability/analyse.py --csv > docs/results/stability/matrix.csv
+#   python3 bench/results/renderTables.py
 #
 # Cases (2D; "N" is H/dx):
 #   hydrostatic100k    still water, H/dx 10, 100 000 steps (long-time tensile and wall stability)
