@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Throughput benchmark of sphFoam on the DualSPHysics CaseDambreakVal2D anchor (column 1 m x 2 m
-# in a 4 m x 3 m tank, c0 = 88.4 m/s) and a 3D dam break; results for docs/performance.md.
+# in a 4 m x 3 m tank, c0 = 88.4 m/s) and a 3D dam break; results for docs/results/performance.md.
 #
 #   bench/dambreak/run.sh [steps]      (default 60 steps per 2D run, a quarter in 3D; needs a quiet machine)
 #

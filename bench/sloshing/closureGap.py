@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """closureGap.py CASE...: the closure gap QN - QNresidual of a run's energy object
 (postProcessing/energy/<t0>/energy.dat, one row per step), over dE = 13.59 J (the heave tank's
-rho L H (A Omega)^2 / 2; docs/sloshing.md), and how it grew: on the steps that ended with a
+rho L H (A Omega)^2 / 2; docs/results/heaveSloshing.md), and how it grew: on the steps that ended with a
 wall-guard correction (PN_guard != 0) and on the others, and the largest single-step jumps."""
 import pathlib
 import sys

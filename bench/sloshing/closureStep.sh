@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The closure's dependence on the time step over the first impacts (docs/sloshing.md, "Closure of
-# the balance"): the heave tank at N = 12.5 for 0.1 s at several CFL numbers, sphFoam only, the
+# The closure's dependence on the time step over the first impacts (docs/results/heaveSloshing.md,
+# "Reading"): the heave tank at N = 12.5 for 0.1 s at several CFL numbers, sphFoam only, the
 # energy object every step.
 #   bench/sloshing/closureStep.sh                        # deltaStarSPH standardSPH rhodSPH, CFL 1 0.5 0.25
 #   MODELS=deltaStarSPH CFLS="0.125" ENDTIME=0.3072 bench/sloshing/closureStep.sh

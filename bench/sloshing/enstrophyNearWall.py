@@ -22,7 +22,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "etc" / "plot"))
 import sphCase  # noqa: E402
 
-dE = 13.5897   # rho L H W (A Omega)^2 / 2 of tutorials/heaveSloshing2D (docs/sloshing.md)
+dE = 13.5897   # rho L H W (A Omega)^2 / 2 of tutorials/heaveSloshing2D (docs/results/heaveSloshing.md)
 
 
 def properties(case):

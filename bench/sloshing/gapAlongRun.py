@@ -3,7 +3,7 @@
 heave tank at the same times (every 0.025 s up to the shortest run's last time, and that time), from
 their energy logs (postProcessing/energy/<t0>/energy.dat, restart segments joined by energyBudget's
 rule: a later segment's integrals go on from the earlier one's value at its start). For comparing a
-run still going, or stopped, with a finished one (docs/sloshing.md, "Closure at CFL 0.5")."""
+run still going, or stopped, with a finished one (docs/results/heaveSloshing.md)."""
 import pathlib
 import sys
 

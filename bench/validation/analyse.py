@@ -3,11 +3,13 @@
 usage: /usr/bin/python3 bench/validation/analyse.py [hydrostatic] [buchner] [front]   (default: all three)
        /usr/bin/python3 bench/validation/analyse.py taylorGreen | patch | drop | standingWave   (cases.py;
        their runs default to bench/validation/runs-cases)
-Environment: VAL_WORK (the runs, default bench/validation/runs), VAL_OUT (PNG folder, default docs/validation),
-VAL_MODELS (the models, default "standardSPH deltaSPH").
+Environment: VAL_WORK (the runs, default bench/validation/runs), VAL_OUT (PNG folder, default docs/results:
+the figures go to <VAL_OUT>/<study>/), VAL_MODELS (the models, default "standardSPH deltaSPH"), VAL_CSV (a
+folder, e.g. docs/results: each main table is also written as <VAL_CSV>/<study>/<table>.csv, the CSVs that
+bench/results/renderTables.py turns into the tables of docs/results/<study>.md).
 
 Reads the cases under $VAL_WORK (default bench/validation/runs), prints markdown tables (the ones
-of docs/validation.md) and writes PNGs into docs/validation/. A case that is missing, unfinished
+of docs/results/hydrostatic.md and damBreak.md) and writes PNGs into docs/results/<study>/. A case that is missing, unfinished
 or failed gets a row saying so, never numbers.
 """
 import math
@@ -26,7 +28,8 @@ sys.path.insert(0, os.path.join(ROOT, "etc", "plot"))
 import sphCase  # noqa: E402
 
 WORK = os.environ.get("VAL_WORK", os.path.join(HERE, "runs"))
-OUT = os.environ.get("VAL_OUT", os.path.join(ROOT, "docs", "validation"))
+OUT = os.environ.get("VAL_OUT", os.path.join(ROOT, "docs", "results"))
+CSV_DIR = os.environ.get("VAL_CSV")
 REF = os.path.join(ROOT, "etc", "reference")
 # VAL_MODELS: the models of the tables (default the two of the solver issue), e.g.
 # VAL_MODELS="riemannSPH rhodSPH deltaStarSPH"
@@ -106,7 +109,24 @@ def pct(v, digits=3):
     return "%.*g %%" % (digits, 100 * v)
 
 
-def table(header, rows):
+def figure(study, name):
+    """The path of a figure: <VAL_OUT>/<study>/<name>."""
+    folder = os.path.join(OUT, study)
+    os.makedirs(folder, exist_ok=True)
+    return os.path.join(folder, name)
+
+
+def table(header, rows, csv_name=None):
+    """A markdown table; with VAL_CSV set and a csv_name ("study/table.csv") also that CSV."""
+    if CSV_DIR and csv_name:
+        import csv
+        path = os.path.join(CSV_DIR, csv_name)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(header)
+            w.writerows([[str(c) for c in r] for r in rows])
+        print("wrote", os.path.relpath(path, ROOT), file=sys.stderr)
     out = ["| " + " | ".join(header) + " |", "|" + "|".join(" --- " for _ in header) + "|"]
     out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
     return "\n".join(out)
@@ -216,13 +236,14 @@ def hydrostatic():
     print(table(["model", "H/dx", "particles (fluid + wall)", "steps", "wall time [s]", "threads",
                  "RMS (p - rho0 g (H-y)) / rho0 g H", "mean error", "RMS range, written times 6/10-10/10",
                  "EK [J/m]", "EK / (M g H/2)",
-                 "max abs(u) / sqrt(gH)"], rows))
+                 "max abs(u) / sqrt(gH)"], rows, "hydrostatic/end.csv"))
     if hist_rows:
         n = max(len(r) for r in hist_rows) - 2
         print("\n### Hydrostatic tank: RMS error at each written time (k/10 of the run)\n")
-        print(table(["model", "H/dx"] + ["%d/10" % (k + 1) for k in range(n)], hist_rows))
+        print(table(["model", "H/dx"] + ["%d/10" % (k + 1) for k in range(n)], hist_rows, "hydrostatic/history.csv"))
         print("\n### Hydrostatic tank: vertical acoustic mode, max abs(P_y) / (M sqrt(gH)) over each tenth of the run\n")
-        print(table(["model", "H/dx", "run length t sqrt(g/H)"] + ["%d/10" % (k + 1) for k in range(10)], env_rows))
+        print(table(["model", "H/dx", "run length t sqrt(g/H)"] + ["%d/10" % (k + 1) for k in range(10)], env_rows,
+                    "hydrostatic/acoustic.csv"))
         print("\nbottom row (y < dx) mean error and top particle centre at the end:")
         for (model, N), hist in histories.items():
             print("  %-12s H/dx=%-3d bottom-row mean error %s, top centre y = %.4f m (initial %.4f)"
@@ -232,7 +253,7 @@ def hydrostatic():
         print(table(["model", "H/dx", "c0 [m/s]", "g H / c0^2", "steps", "wall time [s]", "RMS error", "mean error",
                      "bottom-row mean error"], diag))
     os.makedirs(OUT, exist_ok=True)
-    cost_plot(os.path.join(OUT, "hydrostatic_error_walltime.png"),
+    cost_plot(figure("hydrostatic", "hydrostatic_error_walltime.png"),
               "Hydrostatic tank, >= 20 000 steps", r"RMS $(p - \rho_0 g (H-y))/\rho_0 g H$", points)
     if histories:
         fig, axes = plt.subplots(2, len(MODELS), figsize=(4.25 * len(MODELS), 6), sharex=True, sharey="row", squeeze=False)
@@ -254,7 +275,7 @@ def hydrostatic():
         axes[0, 0].set_ylabel("RMS pressure error / rho0 g H")
         axes[1, 0].set_ylabel("max |P_y| / (M sqrt(gH)) per tenth")
         fig.tight_layout()
-        path = os.path.join(OUT, "hydrostatic_error_history.png")
+        path = figure("hydrostatic", "hydrostatic_error_history.png")
         fig.savefig(path, dpi=100)
         plt.close(fig)
         print("wrote", os.path.relpath(path, ROOT))
@@ -269,7 +290,7 @@ def hydrostatic():
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=7)
         fig.tight_layout()
-        path = os.path.join(OUT, "hydrostatic_error_profile.png")
+        path = figure("hydrostatic", "hydrostatic_error_profile.png")
         fig.savefig(path, dpi=100)
         plt.close(fig)
         print("wrote", os.path.relpath(path, ROOT))
@@ -365,10 +386,10 @@ def buchner():
           % (ref[late, 0], ref[late - 1, 1], ref[late - 1, 0], ref[:, 1].max(), ref[np.argmax(ref[:, 1]), 0]))
     print(table(["model", "H/dx", "particles (fluid + wall)", "steps", "wall time [s]", "threads",
                  "impact t sqrt(g/H)", "peak p/(rho g H) raw", "peak, smoothed 0.1", "mean abs diff raw",
-                 "mean abs diff smoothed", "noise RMS (p - smoothed)"], rows))
+                 "mean abs diff smoothed", "noise RMS (p - smoothed)"], rows, "damBreak/buchner.csv"))
     penetration_table("buchner", res, 1.61, math.sqrt(9.81 / H), "H/dx")
     os.makedirs(OUT, exist_ok=True)
-    cost_plot(os.path.join(OUT, "buchner_error_walltime.png"),
+    cost_plot(figure("damBreak", "buchner_error_walltime.png"),
               "Dam break wall pressure, 3 <= t sqrt(g/H) <= 7.5",
               "mean abs(p_sim - p_exp) / rho g H (smoothed 0.1)", points)
     fig, axes = plt.subplots(len(res), 1, figsize=(7, 2.3 * len(res)), sharex=True)
@@ -395,7 +416,7 @@ def buchner():
     fig.tight_layout()
     fig.subplots_adjust(left=0.11)
     buchner_corner(res, H)
-    path = os.path.join(OUT, "buchner_wall_pressure.png")
+    path = figure("damBreak", "buchner_wall_pressure.png")
     fig.savefig(path, dpi=75)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
@@ -427,7 +448,7 @@ def buchner_corner(res, H):
             ax.set_xlabel("x [m]")
         np.atleast_1d(axes)[0].set_ylabel("y [m] (grey: wall particles; lines: wall faces)")
         fig.colorbar(sc, ax=axes, shrink=0.8, label="fluid p / (rho g H)")
-        path = os.path.join(OUT, "buchner_corner_%s_N%d.png" % (model, N))
+        path = figure("damBreak", "buchner_corner_%s_N%d.png" % (model, N))
         fig.savefig(path, dpi=90)
         plt.close(fig)
         print("wrote", os.path.relpath(path, ROOT))
@@ -468,10 +489,11 @@ def front():
           " (a = 1.125 in: %d points, a = 2.25 in: %d points; 'both' pools the two sets)\n"
           % tuple(int(np.sum(r[:, 0] <= 3.0)) for r in refs.values()))
     print(table(["model", "2a/dx", "particles (fluid + wall)", "steps", "wall time [s]", "threads",
-                 "a = 1.125 in: RMS (mean)", "a = 2.25 in: RMS (mean)", "both: RMS", "Z_sim at T = 3"], rows))
+                 "a = 1.125 in: RMS (mean)", "a = 2.25 in: RMS (mean)", "both: RMS", "Z_sim at T = 3"], rows,
+                "damBreak/front.csv"))
     penetration_table("front", res, 2.4, math.sqrt(2 * 9.81 / a), "2a/dx")
     os.makedirs(OUT, exist_ok=True)
-    cost_plot(os.path.join(OUT, "front_error_walltime.png"), "Dam-break front, T <= 3",
+    cost_plot(figure("damBreak", "front_error_walltime.png"), "Dam-break front, T <= 3",
               "RMS Z_sim - Z_exp (both data sets)", points)
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(refs["a1p125in"][:, 0], refs["a1p125in"][:, 1], "ko", ms=4, mfc="none", label="M&M a = 1.125 in")
@@ -487,7 +509,7 @@ def front():
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    path = os.path.join(OUT, "front_position.png")
+    path = figure("damBreak", "front_position.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))

@@ -4,7 +4,9 @@ drop and standing wave (bench/validation/{taylorGreen,patch,drop,standingWave}.s
 usage: /usr/bin/python3 bench/validation/analyse.py [taylorGreen] [patch] [drop] [standingWave]
    or: /usr/bin/python3 bench/validation/cases.py   [taylorGreen] [patch] [drop] [standingWave]
 Environment: VAL_WORK (the runs, default bench/validation/runs-cases), VAL_OUT (PNG folder,
-default docs/validation). Prints the markdown tables of docs/validation.md; a case that is
+default docs/results: the figures go to <VAL_OUT>/<study>/), VAL_CSV (as analyse.py: the main table of
+each study also as <VAL_CSV>/<study>/<table>.csv). Prints the markdown tables of
+docs/results/{taylorGreen,rotatingPatch,ellipticDrop,standingWave}.md; a case that is
 missing, unfinished or failed gets a row saying so, never numbers.
 """
 import math
@@ -25,12 +27,13 @@ import analyse as base  # noqa: E402  (case_info, not_done, table, sphCase)
 sphCase = base.sphCase
 ROOT = base.ROOT
 WORK = os.environ.get("VAL_WORK", os.path.join(HERE, "runs-cases"))
-OUT = os.environ.get("VAL_OUT", os.path.join(ROOT, "docs", "validation"))
-REF = os.path.join(ROOT, "etc", "reference")   # copies of shared/reference
+OUT = base.OUT
+REF = os.path.join(ROOT, "etc", "reference")   # published reference data
 MODELS = ["standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"]
 COLOURS = {"standardSPH": "tab:red", "deltaSPH": "tab:blue", "riemannSPH": "tab:green", "rhodSPH": "tab:purple",
            "deltaStarSPH": "tab:orange"}
 table = base.table
+figure = base.figure
 
 
 def info(study, model, n):
@@ -114,7 +117,7 @@ def taylorGreen():
     print("L1 = mean(abs(abs(v) - abs(v_exact))) / mean(abs(v_exact)) (PySPH's); L2 = sqrt(sum |u - u_e|^2 / "
           "sum |u_e|^2); both at the particle positions. Order: log(e_coarse/e_fine)/log 2.\n")
     print(table(["model", "resolution", "steps", "wall time [s]", "L1", "L2", "max abs(v)", "max abs(v) vs exact",
-                 "order (from the coarser)", "time"], rows))
+                 "order (from the coarser)", "time"], rows, "taylorGreen/errors.csv"))
     print("\nPeers (reference README, 100^2, 2 threads): PySPH EDAC-TVF L1 = 0.015 in 112 s, max|v| within 0.4 %; "
           "PySPH delta-SPH without shifting L1 = 0.44 in 177 s.")
     if not hist:
@@ -143,7 +146,7 @@ def taylorGreen():
     for a in axs:
         a.grid(True, lw=0.3)
     fig.tight_layout()
-    path = os.path.join(OUT, "taylorGreen.png")
+    path = figure("taylorGreen", "taylorGreen.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
@@ -256,7 +259,8 @@ def patch():
           "E = EK + EC (inviscid, no gravity: conserved by the exact flow).\n")
     print(table(["model", "L/dx", "steps", "wall time [s]", "omega t", "std d_nn/dx", "min d_nn/dx",
                  "std Gamma (inner particles)", "voids: n / area / largest [dx^2]", "perimeter / 4L", "area / L^2",
-                 "p min / max [rho omega^2 L^2]", "EK / EK(0)", "(E - E(0)) / EK(0)"], rows))
+                 "p min / max [rho omega^2 L^2]", "EK / EK(0)", "(E - E(0)) / EK(0)"], rows,
+                "rotatingPatch/disorder.csv"))
     if not hist:
         return
     os.makedirs(OUT, exist_ok=True)
@@ -272,7 +276,7 @@ def patch():
         a.set_xlabel("omega t"); a.set_ylabel(lab); a.grid(True, lw=0.3)
     axs[0].legend(fontsize=6)
     fig.tight_layout()
-    path = os.path.join(OUT, "patch_disorder.png")
+    path = figure("rotatingPatch", "patch_disorder.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
@@ -301,7 +305,7 @@ def patch():
             ax.set_title("%s, omega t = %.2f%s" % (model, t, " (core)" if zoom else ""), fontsize=8)
     if sc is not None:
         fig.colorbar(sc, ax=axs, shrink=0.6, label="p / (rho omega^2 L^2)")
-    path = os.path.join(OUT, "patch_particles.png")
+    path = figure("rotatingPatch", "patch_particles.png")
     fig.savefig(path, dpi=90)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
@@ -398,7 +402,7 @@ def drop():
           "with (x/a)^2 + (y/b)^2 < 0.01.\n" % pref)
     print(table(["model", "R/dx", "particles", "steps", "wall time [s]", "tau", "b/R moments (err)",
                  "a/R moments (err)", "b/R extent (err)", "a/R extent (err)", "b centre err", "a b (area/pi)", "max abs(p) [Pa]",
-                 "p centre / exact", "RMS (p - p_exact) / p_c"], rows))
+                 "p centre / exact", "RMS (p - p_exact) / p_c"], rows, "ellipticDrop/axes.csv"))
     print("\nPeer (reference README): PySPH WCSPH, Gaussian kernel h = 1.3 dx, dx = 0.025, 5 025 particles, 15 s "
           "(2 threads): semi-major axis -1.03 %.")
     print("\nFree-surface particles at tau = 0.76 against the outer shell of the initial lattice circle, followed "
@@ -445,7 +449,7 @@ def drop():
     ax.plot(cur[-1][1] * np.cos(th), cur[-1][2] * np.sin(th), "k-", lw=0.5, label="fitted ellipse")
     ax.set_aspect("equal"); ax.set_title("%s, tau = %.2f" % (model, cur[-1][0]), fontsize=8); ax.legend(fontsize=6)
     fig.tight_layout()
-    path = os.path.join(OUT, "drop_semi_axes.png")
+    path = figure("ellipticDrop", "drop_semi_axes.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
@@ -466,7 +470,7 @@ def drop():
     axs[0].legend(fontsize=7)
     fig.suptitle("Elliptic drop at tau = 0.76: error against wall time (labels: R/dx)", fontsize=9)
     fig.tight_layout()
-    path = os.path.join(OUT, "drop_error_walltime.png")
+    path = figure("ellipticDrop", "drop_error_walltime.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))
@@ -514,7 +518,7 @@ def standingWave():
     print(table(["model", "H/dx", "particles (fluid + wall)", "steps", "wall time [s]", "end time", "rate, all peaks",
                  "numerical (all)", "rate, peaks after t = 0", "numerical (after t = 0)", "period / T_linear",
                  "last peak EK / EK(0)", "QV / (-8 nu k^2 int EK dt)", "numerical, net of the model's viscous term",
-                 "QN / QV"], rows))
+                 "QN / QV"], rows, "standingWave/decay.csv"))
     if not curves:
         return
     os.makedirs(OUT, exist_ok=True)
@@ -527,7 +531,7 @@ def standingWave():
     ax.set_yscale("log"); ax.set_ylim(1e-3, 1.5); ax.set_xlabel("t [s]"); ax.set_ylabel("EK / EK(0)")
     ax.grid(True, lw=0.3); ax.legend(fontsize=6, ncol=2)
     fig.tight_layout()
-    path = os.path.join(OUT, "standingWave_energy.png")
+    path = figure("standingWave", "standingWave_energy.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print("wrote", os.path.relpath(path, ROOT))

@@ -7,8 +7,8 @@ SPH_BIN=${SPH_BIN:-$SPH_ROOT/build/bin}
 VAL_WORK=${VAL_WORK:-$VAL_DIR/runs}
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 # Threads sleep instead of spinning at OpenMP barriers: on a shared 2-core machine with other
-# work running, libgomp's default spin-waiting made a 3 200-particle run 3-4x slower (see
-# docs/validation.md). Set OMP_WAIT_POLICY=active to get the default back.
+# work running, libgomp's default spin-waiting made a 3 200-particle run 3-4x slower.
+# Set OMP_WAIT_POLICY=active to get the default back.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 MODELS=${MODELS:-"standardSPH deltaSPH"}
 

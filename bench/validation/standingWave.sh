@@ -6,7 +6,7 @@
 #   then: /usr/bin/python3 bench/validation/analyse.py standingWave
 #
 # Environment as common.sh; MODELS defaults to all five; ENDTIME overrides the end time (the
-# H/dx = 50 runs of docs/validation.md use ENDTIME=7.5, two periods). Cases: $VAL_WORK/standingWave/<model>-N<H/dx>.
+# H/dx = 50 runs of docs/results/standingWave.md use ENDTIME=7.5, two periods). Cases: $VAL_WORK/standingWave/<model>-N<H/dx>.
 MODELS=${MODELS:-"standardSPH deltaSPH riemannSPH rhodSPH deltaStarSPH"}
 . "$(dirname "$0")/common.sh"
 resolutions=${*:-"25 50"}

@@ -52,7 +52,7 @@ def latest_dat(case, name):
 
 
 def read_reference(path):
-    """A reference CSV of ../shared/reference (comment lines '#', one header row)."""
+    """A reference CSV of etc/reference (comment lines '#', one header row)."""
     rows = [l for l in open(path) if not l.startswith("#")]
     names = rows[0].strip().split(",")
     values = np.array([[float(v) for v in r.strip().split(",")] for r in rows[1:] if r.strip()])

@@ -6,7 +6,7 @@
 //   P_shift = -sum_i m_i g . du_i        (particles move with u + du: the potential energy's share of du)
 //   P_omega = -sum_i rho0 (nu + nu_T,i) |curl u_i|^2 V_i    (renormalised curl; nu_T when les is on)
 //   P_omega,wall = the part of P_omega from the fluid particles with a wall particle inside their
-//             support (their curl sees the walls' ghost velocities; docs/sloshing.md)
+//             support (their curl sees the walls' ghost velocities; docs/results/heaveSloshing.md)
 //   P_omega,eddy = -sum_i rho0 nu_T,i |curl u_i|^2 V_i, the eddy viscosity's part of P_omega
 // With these, d(EK + EP + EC)/dt = P_NF + sum_k P_k + P_shift holds exactly for the semi-discrete
 // equations; P_V = sum of the viscous parts, P_wall = sum of the exchange parts (the work of the

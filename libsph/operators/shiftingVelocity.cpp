@@ -9,7 +9,7 @@ namespace sph {
 namespace {
 
 // x^n for a whole n, by repeated squaring. The anti-clustering exponent is 4 in every published
-// setting, and std::pow was a tenth of a deltaStarSPH step (docs/performance.md).
+// setting, and std::pow was a tenth of a deltaStarSPH step (docs/results/performance.md).
 double wholePower(double x, unsigned n)
 {
     double result = 1.0;

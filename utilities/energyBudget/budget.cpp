@@ -130,7 +130,7 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
         };
         if (std::string(c) == "QV") part("QV_eddy", b.qvEddy, "the part of QV the LES eddy viscosity does");
         if (std::string(c) == "Qomega") {
-            // the particles next to walls: their curl sees the walls' ghost velocities (docs/sloshing.md)
+            // the particles next to walls: their curl sees the walls' ghost velocities (docs/results/heaveSloshing.md)
             part("Qomega_wall", b.qomegaWall, "the part of Qomega next to walls");
             part("Qomega_eddy", b.qomegaEddy, "the part of Qomega the LES eddy viscosity does");
         }
