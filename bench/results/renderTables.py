@@ -15,7 +15,9 @@ as it stands (no rounding, no reformatting), so a number in a page is the number
 that order (a study script may write more columns than a page shows).
 The study scripts (bench/validation/analyse.py, bench/sloshing/summarise.py --csv,
 bench/stability/analyse.py --csv) write those CSVs. With --check nothing is written, and the exit
-status is 1 if a page is out of date or a CSV is missing. Debian's python3, standard library only.
+status is 1 if a page is out of date or a CSV is missing; --check also fails when a PNG under docs/
+is referenced by no page, or a page references an image that does not exist. Debian's python3,
+standard library only.
 """
 import csv
 import os
@@ -63,6 +65,26 @@ def render(page):
     return text, BLOCK.sub(one, text), problems
 
 
+IMAGE = re.compile(r"!\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def figures(pages):
+    """Problems with the figures: PNGs under docs/ that no page shows, images a page names that are missing."""
+    problems, shown = [], set()
+    for page in pages:
+        for link in IMAGE.findall(open(page).read()):
+            path = os.path.normpath(os.path.join(os.path.dirname(page), link))
+            shown.add(path)
+            if not os.path.isfile(path):
+                problems.append("%s: no image %s" % (os.path.relpath(page, ROOT), link))
+    for d, _, files in os.walk(os.path.join(ROOT, "docs")):
+        for f in sorted(files):
+            path = os.path.normpath(os.path.join(d, f))
+            if f.endswith(".png") and path not in shown:
+                problems.append("%s: referenced by no page" % os.path.relpath(path, ROOT))
+    return problems
+
+
 def main(argv):
     check = "--check" in argv
     pages = [a for a in argv if a != "--check"]
@@ -70,6 +92,10 @@ def main(argv):
         for d, _, files in os.walk(os.path.join(ROOT, "docs")):
             pages += [os.path.join(d, f) for f in sorted(files) if f.endswith(".md")]
     status = 0
+    if check:
+        for p in figures(pages):
+            print("renderTables: error: " + p, file=sys.stderr)
+            status = 1
     for page in sorted(pages):
         old, new, problems = render(page)
         for p in problems:
