@@ -1,4 +1,4 @@
-// Adami wall filling (numerics.md section 8).
+// Adami wall filling (docs/theory.md "Walls").
 #include "boundary/wallFill.hpp"
 
 #include <algorithm>

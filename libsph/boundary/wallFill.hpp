@@ -1,5 +1,5 @@
 // Wall (dummy) particles filled every stage from the nearby fluid (Adami, Hu, Adams 2012;
-// numerics.md section 8), in the tank frame where walls are at rest:
+// docs/theory.md "Walls"), in the tank frame where walls are at rest:
 // p_w = max(0, [sum_f p_f W_wf + g_eff . sum_f rho_f r_wf W_wf] / sum_f W_wf), rho_w = rho0 + p_w / c0^2,
 // the ghost velocity of the viscous term from u~ = sum_f u_f W_wf / sum_f W_wf by the wall
 // velocity rule (no-slip -u~, or free-slip, boundary/wallVelocity.hpp); the wall velocity used by

@@ -1,6 +1,6 @@
 // The ghost velocity a wall particle shows the viscous term and the velocity gradient (LES
 // eddy viscosity, curl, deltaStarSPH's delta_i), built from the Shepard average u~ of the fluid
-// around it (numerics.md section 8; system/sphSchemes `wallVelocity`):
+// around it (docs/theory.md "Walls"; system/sphSchemes `wallVelocity`):
 //   noSlip:   u_w = -u~                               (u = 0 on the wall)
 //   freeSlip: u_w = u~ with the component normal to the face reversed (the mirror image: no
 //             shear at the wall, the normal velocity still opposed).

@@ -160,7 +160,7 @@ template <int D> void Energy<D>::open(const SolverView<D>& view)
     columns.push_back("Qomega_eddy");
     file_.emplace(root_, name_, startTime_, columns,
                   std::vector<std::string>{
-                      "energy '" + name_ + "': fluid particles, tank frame (numerics.md section 10): EK = 1/2 sum m |u|^2, "
+                      "energy '" + name_ + "': fluid particles, tank frame (docs/theory.md 'Discrete energy balance'): EK = 1/2 sum m |u|^2, "
                                            "EP = -sum m g.r, EC = sum m c0^2 [ln(rho/rho0) + rho0/rho - 1], Etotal = EK + EP + EC",
                       "powers P (W): RK4-weighted means over the step ending at the row (0 in the start row); W, Q (J): their "
                       "integrals from the start with the RK4 stage weights over every step; dissipations negative",

@@ -1,5 +1,5 @@
 // Energy<D>: the mechanical and elastic energy of the fluid and the powers of the balance of
-// numerics.md section 10 (controlDict `functions { name { type energy; } }`), integrated over
+// docs/theory.md "Discrete energy balance" (controlDict `functions { name { type energy; } }`), integrated over
 // the solver's RK4 stages.
 #pragma once
 #include "functionObjects/datFile.hpp"
@@ -15,10 +15,10 @@
 namespace sph {
 
 // e(rho) = c0^2 [ln(rho/rho0) + rho0/rho - 1], the elastic energy per unit mass of the linear EOS
-// (numerics.md section 10), evaluated without the cancellation of the closed form near rho0.
+// (docs/theory.md "Discrete energy balance"), evaluated without the cancellation of the closed form near rho0.
 [[nodiscard]] double elasticEnergyPerMass(double rho, double rho0, double c0);
 
-// Over fluid particles, tank frame (numerics.md section 10): EK = 1/2 sum m |u|^2,
+// Over fluid particles, tank frame (docs/theory.md "Discrete energy balance"): EK = 1/2 sum m |u|^2,
 // EP = -sum m g.r (g = fluid->g), EC = sum m e(rho), PNF = -sum m a_tank.u.
 struct EnergyTerms {
     double kinetic = 0.0;
@@ -28,7 +28,7 @@ struct EnergyTerms {
 };
 template <int D> [[nodiscard]] EnergyTerms energyTerms(const SolverView<D>& view);
 
-// Power of the laminar viscous force, P_V = sum_i u_i . F^V_i over fluid i (numerics.md section 4),
+// Power of the laminar viscous force, P_V = sum_i u_i . F^V_i over fluid i (docs/theory.md "The equations as composed terms"),
 // in the pair form (K/2) sum_i sum_j mu V_i V_j (u_ij.r_ij)^2 W'(r)/r^3 <= 0, K = 2(d+2), mu = rho0 nu.
 // Fluid-fluid pairs are summed both ways (K/2 each). A fluid-wall pair is visited once, from the
 // fluid side, with weight K: the wall does no work, so the whole pair power u_i.F_ij is the
@@ -54,7 +54,7 @@ struct EnergyIntegrals {
 // the row's time; the P columns are the powers averaged over the step that ended at the row's
 // time (sum_s b_s P_s; 0 in the start row);
 // the Q and W columns their time integrals from the start, over every step (not only the rows),
-// exact to the order of the RK4 state (numerics.md section 10); QNresidual = Etotal - Etotal(start) - WNF - QV.
+// exact to the order of the RK4 state (docs/theory.md "Discrete energy balance"); QNresidual = Etotal - Etotal(start) - WNF - QV.
 // The stage integration runs only when the solver calls stage() (the run registers the object).
 template <int D> class Energy : public FunctionObject<D>, public StageObserver<D> {
 public:

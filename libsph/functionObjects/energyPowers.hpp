@@ -1,4 +1,4 @@
-// The powers of the discrete energy balance at one RK stage (numerics.md section 10,
+// The powers of the discrete energy balance at one RK stage (docs/theory.md "Discrete energy balance",
 // docs/theory.md "Discrete energy balance"), from the stage's own fields:
 //   part k of the model (models/energyRole.hpp):
 //       P_k = sum_i m_i [u_i . (du_i/dt)_k + (p_i / rho_i^2) (drho_i/dt)_k]      (fluid i)

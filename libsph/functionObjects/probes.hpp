@@ -11,7 +11,7 @@
 namespace sph {
 
 // Shepard-normalised interpolation from the fluid particles within 2h of each point
-// (numerics.md section 2, Gamma): f(x) = sum_j f_j W(|x - r_j|) V_j / sum_j W V_j, V_j = m_j/rho_j,
+// (docs/theory.md "The equations as composed terms", Gamma): f(x) = sum_j f_j W(|x - r_j|) V_j / sum_j W V_j, V_j = m_j/rho_j,
 // fluid particles only (wall values are extrapolations, not data). The normalisation makes a
 // constant field exact also where the support is cut by a wall or the free surface, so points on
 // a wall face are fine. A point with no fluid within 2h gives p = 0 and u = 0.

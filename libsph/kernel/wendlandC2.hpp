@@ -1,5 +1,5 @@
 // WendlandC2<D>: the Wendland C2 smoothing kernel in 2D and 3D with support radius 2h
-// (numerics.md section 1). Header-only; the hot functions are inline and branch once.
+// (docs/theory.md "The equations as composed terms"). Header-only; the hot functions are inline and branch once.
 #pragma once
 #include "core/error.hpp"
 #include "core/vec.hpp"

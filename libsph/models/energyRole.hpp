@@ -1,4 +1,4 @@
-// How a term's rates enter the discrete energy balance (numerics.md section 10, docs/theory.md
+// How a term's rates enter the discrete energy balance (docs/theory.md "Discrete energy balance", docs/theory.md
 // "Discrete energy balance"). The energy budget evaluates a model's terms as "energy parts",
 // each with a role; a part's power is sum_i m_i [u_i . (du_i/dt)_part + (p_i / rho_i^2) (drho_i/dt)_part]
 // over fluid particles.

@@ -1,4 +1,4 @@
-// The LES closure settings of system/sphSchemes (numerics.md section 3b):
+// The LES closure settings of system/sphSchemes (docs/theory.md "LES closure"):
 // les { Cs 0.12; Cdelta 6; lengthOverDx 1; } switches the eddy viscosity on for the model,
 // `les off;` or no `les` entry leaves it out (a scene pays nothing for it).
 #pragma once
@@ -13,7 +13,7 @@ struct LesSettings {
     bool enabled = false;
     double Cs = 0.12;           // Smagorinsky constant of nu_T = (Cs l)^2 ||D||
     double Cdelta = 6.0;        // constant of the adaptive diffusion delta_i = (Cdelta l)^2 ||D||
-    double lengthOverDx = 1.0;  // l / dx (numerics.md 3b leaves l = 2h or dx open; docs/theory.md)
+    double lengthOverDx = 1.0;  // l / dx (docs/theory.md "LES closure", "The LES length scale l")
 };
 
 [[nodiscard]] LesSettings readLesSettings(const Dictionary& schemes);

@@ -29,7 +29,7 @@ public:
     virtual void rates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                        const WendlandC2<D>& kernel, Rates<D>& out) const = 0;
 
-    // Energy diagnostics (numerics.md section 10; run only by an `energy` function object): the
+    // Energy diagnostics (docs/theory.md "Discrete energy balance"; run only by an `energy` function object): the
     // model's terms as energy parts (models/energyRole.hpp), whose rates add up to rates().
     [[nodiscard]] virtual std::vector<EnergyPart> energyParts() const = 0;
     // out (resized to energyParts().size(), each to f.size) gets each part's rates, fluid

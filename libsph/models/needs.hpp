@@ -7,7 +7,7 @@ namespace sph {
 
 enum class Needs : std::uint32_t {
     none = 0,
-    renormalisation = 1u << 0,   // L_i (numerics.md section 2)
+    renormalisation = 1u << 0,   // L_i (docs/theory.md "The equations as composed terms")
     densityGradient = 1u << 1,   // <grad rho>^L_i (implies renormalisation)
     kernelValue = 1u << 2,       // W_ij in the pair loop
     inverseDistance = 1u << 3,   // 1 / (r_ij^2 + eta^2) in the pair loop

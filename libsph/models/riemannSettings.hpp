@@ -1,4 +1,4 @@
-// The Riemann-SPH settings of system/sphSchemes (numerics.md section 7, docs/theory.md):
+// The Riemann-SPH settings of system/sphSchemes (docs/theory.md "Riemann-SPH", docs/theory.md):
 // riemann { limiter vanLeer; lowDissipation expansion; eta 3; }, read for riemannSPH and rhodSPH only.
 #pragma once
 #include "dictionary/dictionary.hpp"

@@ -12,7 +12,7 @@ namespace sph {
 
 struct SchemeSettings {
     std::string model = "deltaSPH";
-    double hdx = 2.0;   // h / dx (numerics.md section 1)
+    double hdx = 2.0;   // h / dx (docs/theory.md "The equations as composed terms")
     // wallGuard on|off: a fluid particle found beyond the first wall-particle layer (dx/2 beyond a
     // face of the tank) at the end of a step is put back (mirrored) with its velocity into the
     // wall removed (docs/theory.md).

@@ -1,4 +1,4 @@
-// Free-surface detection (numerics.md section 6, Marrone et al. 2010): eigenvalue thresholds, normals,
+// Free-surface detection (docs/theory.md "Free-surface flags and the order in time", Marrone et al. 2010): eigenvalue thresholds, normals,
 // scan ("umbrella") test, band and inner set.
 #include "operators/freeSurface.hpp"
 

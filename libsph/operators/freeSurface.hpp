@@ -1,4 +1,4 @@
-// Free-surface detection of Marrone et al. 2010 (numerics.md section 6): lambda_i, the normal n_i,
+// Free-surface detection of Marrone et al. 2010 (docs/theory.md "Free-surface flags and the order in time"): lambda_i, the normal n_i,
 // the free-surface flags (eigenvalue thresholds + scan test), the band near the surface and the inner set.
 #pragma once
 #include "kernel/wendlandC2.hpp"
@@ -10,7 +10,7 @@
 
 namespace sph {
 
-// numerics.md section 6 step 1: lambda <= this is free surface at once ...
+// docs/theory.md "Free-surface flags and the order in time" step 1: lambda <= this is free surface at once ...
 inline constexpr double freeSurfaceLambdaSurface = 0.2;
 // ... lambda > this is interior; in between the scan test of step 3 decides.
 inline constexpr double freeSurfaceLambdaInterior = 0.75;

@@ -1,4 +1,4 @@
-// Renormalisation matrix and renormalised gradients (numerics.md section 2).
+// Renormalisation matrix and renormalised gradients (docs/theory.md "The equations as composed terms").
 #include "operators/renormalisation.hpp"
 
 #include <Eigen/LU>

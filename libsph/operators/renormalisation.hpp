@@ -1,4 +1,4 @@
-// Per-particle pre-passes of the renormalised operators (numerics.md section 2):
+// Per-particle pre-passes of the renormalised operators (docs/theory.md "The equations as composed terms"):
 // L_i = M_i^{-1}, M_i[a][b] = sum_j d_a W_ij (x_j - x_i)_b V_j (identity where M_i is
 // ill-conditioned), and the renormalised gradient <grad f>^L_i = L_i sum_j (f_j - f_i) grad_i W_ij V_j.
 #pragma once
@@ -26,7 +26,7 @@ void computeRenormalisedGradient(const StageFields<D>& f, const double* field, c
                                  std::vector<Vec<D>>& gradient);
 
 // L and, in the same neighbour pass, whichever of the renormalised density gradient
-// <grad rho>^L_i and velocity gradient (grad u)_i[a][b] = d u_a / d x_b (numerics.md section 2;
+// <grad rho>^L_i and velocity gradient (grad u)_i[a][b] = d u_a / d x_b (docs/theory.md "The equations as composed terms";
 // walls enter with their ghost velocity) are asked for (non-null). Walls get zero gradients.
 template <int D>
 void computeRenormalisedFields(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,

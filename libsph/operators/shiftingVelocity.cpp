@@ -1,4 +1,4 @@
-// Shifting velocity of the quasi-Lagrangian models (numerics.md 5a-5b).
+// Shifting velocity of the quasi-Lagrangian models (docs/theory.md "Shifting at a wall").
 #include "operators/shiftingVelocity.hpp"
 
 #include <algorithm>

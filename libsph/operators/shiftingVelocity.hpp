@@ -1,4 +1,4 @@
-// The particle-shifting velocity of the quasi-Lagrangian models (numerics.md 5a-5b, the
+// The particle-shifting velocity of the quasi-Lagrangian models (docs/theory.md "Shifting at a wall", the
 // delta-LES-SPH law): du_i = -l Ma c0 sum_j [1 + R (W_ij / W(dx))^n] grad_i W_ij V_j with
 // l Ma c0 = l Umax, bounded by |du_i| <= Umax / 2; zero on free-surface particles, tangential
 // (I - n n) du in the band near the free surface; zero on walls, and scaled by
@@ -21,7 +21,7 @@ struct ShiftingSettings {
     double Uref = 0.0;         // velocity scale Ma c0 = max(Uref, max|u|) [m/s]
 };
 
-// surface / band / normal come from the free-surface detection (numerics.md 6); all null for a
+// surface / band / normal come from the free-surface detection (docs/theory.md "Free-surface flags and the order in time"); all null for a
 // scene without free surface (then the full shift applies everywhere).
 template <int D>
 void computeShiftingVelocity(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,

@@ -1,4 +1,4 @@
-// Vorticity omega = curl u from the renormalised velocity gradient (numerics.md section 2):
+// Vorticity omega = curl u from the renormalised velocity gradient (docs/theory.md "The equations as composed terms"):
 // 2D the scalar omega_z = du_y/dx - du_x/dy, 3D the vector (dw/dy - dv/dz, du/dz - dw/dx, dv/dx - du/dy).
 // Used by the vorticityField utility and by the energy function object (enstrophy power).
 #pragma once

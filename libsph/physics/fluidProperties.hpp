@@ -14,7 +14,7 @@ template <int D> struct FluidProperties {
     Vec<D> g = Vec<D>::Zero();  // gravity in the tank frame [m/s^2]
     double c0 = 0.0;        // sound speed [m/s]
 
-    // Equation of state p = c0^2 (rho - rho0) (numerics.md section 9) and its inverse.
+    // Equation of state p = c0^2 (rho - rho0) (docs/theory.md "Time stepping") and its inverse.
     [[nodiscard]] double pressure(double rho) const { return c0 * c0 * (rho - rho0); }
     [[nodiscard]] double density(double p) const { return rho0 + p / (c0 * c0); }
 };

@@ -1,5 +1,5 @@
 // RK4 time stepping of the weakly-compressible SPH equations in the tank frame
-// (numerics.md sections 8, 9; architecture.md "The way data flows").
+// (docs/theory.md "Walls", "Time stepping"; architecture.md "The way data flows").
 #include "solver/fluidSolver.hpp"
 
 #include "boundary/wallFill.hpp"

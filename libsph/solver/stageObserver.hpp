@@ -1,5 +1,5 @@
 // StageObserver<D>: something that wants to see every RK4 stage of the solver (the energy
-// budget integrates its powers with the stage weights, numerics.md section 10). The solver calls
+// budget integrates its powers with the stage weights, docs/theory.md "Discrete energy balance"). The solver calls
 // it only when one is registered; with none, a step pays one empty-vector test per stage.
 #pragma once
 #include "core/particleSet.hpp"

@@ -1,4 +1,4 @@
-// Pre-passes of one RK stage (numerics.md sections 2, 3b, 5, 6).
+// Pre-passes of one RK stage (docs/theory.md "The equations as composed terms", "LES closure", "Shifting at a wall", "Free-surface flags and the order in time").
 #include "solver/stagePreparation.hpp"
 
 #include "models/lesSettings.hpp"
@@ -11,7 +11,7 @@ namespace sph {
 
 namespace {
 
-// out_i = scale2 ||D_i|| for fluid particles, 0 for walls (the closures of numerics.md 3b);
+// out_i = scale2 ||D_i|| for fluid particles, 0 for walls (the closures of docs/theory.md "LES closure");
 // returns the largest value, for the time-step limit.
 // (upper > 0: capped at upper.)
 template <int D>
@@ -51,13 +51,13 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         if (wantVelocity) f.velocityGradient = velocityGradient_.data();
     }
     if (wantEddy) {
-        // LES closure (numerics.md 3b): nu_T,i = (Cs l)^2 ||D_i||; walls 0.
+        // LES closure (docs/theory.md "LES closure"): nu_T,i = (Cs l)^2 ||D_i||; walls 0.
         std::vector<double>& nuT = set.scalarFields["eddyViscosity"];
         maxEddyViscosity_ = scaledStrainRate<D>(set, velocityGradient_, constants.eddyViscosityScale2, nuT);
         f.eddyViscosity = nuT.data();
     }
     if (wantDiffusivity) {
-        // delta-LES-SPH (numerics.md 3b): delta_i = min((C_delta l)^2 ||D_i||, deltaMax h c0); walls 0.
+        // delta-LES-SPH (docs/theory.md "LES closure"): delta_i = min((C_delta l)^2 ||D_i||, deltaMax h c0); walls 0.
         maxDiffusivity_ = scaledStrainRate<D>(set, velocityGradient_, constants.diffusivityScale2, diffusivity_,
                                               constants.diffusivityMax);
         f.diffusivity = diffusivity_.data();

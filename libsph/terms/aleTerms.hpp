@@ -1,4 +1,4 @@
-// The quasi-Lagrangian (ALE) terms of particles moving with u + du (seed Eq. 1; numerics.md 5c):
+// The quasi-Lagrangian (ALE) terms of particles moving with u + du (seed Eq. 1; docs/theory.md "The ALE mass flux"):
 // continuity  -rho_i sum_j (du_j - du_i).grad_i W_ij V_j + sum_j (rho_j du_j + rho_i du_i).grad_i W_ij V_j
 //             (added to the centred term, which carries u: together -rho_i <div(u + du)> + <div(rho du)>),
 // momentum    (rho0/rho_i) [ sum_j (u_j (du_j.grad W) + u_i (du_i.grad W)) V_j  - u_i sum_j (du_j - du_i).grad W V_j ]

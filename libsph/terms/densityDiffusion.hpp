@@ -1,4 +1,4 @@
-// delta-SPH density diffusion on the continuity equation (numerics.md section 3a, Antuono 2010):
+// delta-SPH density diffusion on the continuity equation (docs/theory.md "The equations as composed terms", Antuono 2010):
 // D_i = delta h c0 sum_j psi_ij . grad_i W_ij V_j,
 // psi_ij = 2 (rho_j - rho_i) r_ji / |r_ji|^2 - (<grad rho>^L_i + <grad rho>^L_j).
 // Wall particles take part with the fluid particle's gradient (docs/theory.md). Among fluid
@@ -47,7 +47,7 @@ private:
 
 namespace sph {
 
-// delta-LES-SPH adaptive diffusion (numerics.md 3b): D_i = sum_j delta_ij psi_ij . grad_i W_ij V_j,
+// delta-LES-SPH adaptive diffusion (docs/theory.md "LES closure"): D_i = sum_j delta_ij psi_ij . grad_i W_ij V_j,
 // delta_ij the harmonic mean of delta_i = (C_delta l)^2 ||D_i|| (0 when both vanish); fluid pairs only.
 template <int D> class AdaptiveDensityDiffusion {
 public:

@@ -1,4 +1,4 @@
-// Laminar viscous force, Monaghan-Cleary form (numerics.md section 4):
+// Laminar viscous force, Monaghan-Cleary form (docs/theory.md "The equations as composed terms"):
 // du_i/dt = (rho0 / rho_i) K nu sum_j pi_ij grad_i W_ij V_j, pi_ij = u_ij . r_ij / (r^2 + eta^2),
 // K = 2 (d + 2). Walls enter with their ghost velocity (no-slip or free-slip,
 // boundary/wallVelocity.hpp). Left out of a model when nu = 0.
@@ -53,7 +53,7 @@ template <int D> double pairEddyViscosity(const StageFields<D>& f, std::size_t i
 
 template <int D> class SubGridViscousForce;
 
-// Laminar + LES eddy viscosity (numerics.md sections 3b, 4): the laminar force with
+// Laminar + LES eddy viscosity (docs/theory.md "LES closure", "The equations as composed terms"): the laminar force with
 // nu -> nu + nu_T,ij, one pair evaluation for both. The energy budget evaluates it as its two
 // parts, laminar and eddy, whose rates add up to its own.
 template <int D> class EddyViscousForce {

@@ -1,4 +1,4 @@
-// The time-step limits of numerics.md section 9: acoustic CFL h/(c0 + Umax), viscous
+// The time-step limits of docs/theory.md "Time stepping": acoustic CFL h/(c0 + Umax), viscous
 // 0.125 h^2/nu, body force 0.25 sqrt(h/|a|max), and the model's explicit numerical diffusion
 // 0.9 * 2.785 / rate (RK4's real-axis limit with a 10 % margin; time/diffusionStability.hpp).
 #pragma once

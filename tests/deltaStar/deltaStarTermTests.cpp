@@ -1,4 +1,4 @@
-// Unit tests of the delta*-SPH pieces (seed Eq. 1-3, numerics.md 2, 3b, 5, 6): renormalised and hybrid
+// Unit tests of the delta*-SPH pieces (seed Eq. 1-3, docs/theory.md "The equations as composed terms", "LES closure", "Shifting at a wall", "Free-surface flags and the order in time"): renormalised and hybrid
 // pressure gradient, strain-rate norm and renormalised velocity gradient, shifting velocity, ALE terms.
 #include "deltaStarScene.hpp"
 
@@ -346,7 +346,7 @@ TEST_CASE("shifting velocity fades out to zero at a wall (ALE wall condition), u
 
 TEST_CASE("shifting velocity equals the brute-force law for whole and fractional exponents n", "[deltaStar][shifting]")
 {
-    // A whole n takes repeated squaring, any other n std::pow: both must be the law of numerics.md 5a.
+    // A whole n takes repeated squaring, any other n std::pow: both must be the law of docs/theory.md "Shifting at a wall".
     Block b(16, 16, 0.2, 5u);
     b.renormalise();
     const double uMax = 0.05;

@@ -1,4 +1,4 @@
-// Closure of the discrete energy balance in short runs (numerics.md section 10): a heaving tank,
+// Closure of the discrete energy balance in short runs (docs/theory.md "Discrete energy balance"): a heaving tank,
 // 20 x 10 particles, the energy function object on the solver's RK stages; the explicit Q_N
 // (the numerical parts' powers + wall pressure work + shift term, integrated with the RK4 weights)
 // against the residual Q_N = Etotal - Etotal(0) - W_NF - Q_V, relative to the energy exchanged W_NF.

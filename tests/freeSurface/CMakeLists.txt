@@ -1,2 +1,2 @@
-# Unit tests of the free-surface detection pre-pass (numerics.md section 6).
+# Unit tests of the free-surface detection pre-pass (docs/theory.md "Free-surface flags and the order in time").
 sph_test(freeSurfaceTests SOURCES freeSurfaceTests.cpp LIBS sphCore LABELS unit)

@@ -1,4 +1,4 @@
-// Free-surface detection (numerics.md section 6) on lattice blocks in 2D/3D, blocks on wall floors, lattice
+// Free-surface detection (docs/theory.md "Free-surface flags and the order in time") on lattice blocks in 2D/3D, blocks on wall floors, lattice
 // circle and triangle, perturbed blocks, an isolated particle and a pair: flags, normals, band, inner set.
 #include "core/error.hpp"
 #include "freeSurfaceScene.hpp"

@@ -47,7 +47,7 @@ struct State : sphTest::ViewState {
 double density1000(const Vec<2>&) { return 1000.0; }
 
 // P_V = sum_i u_i . F_i over fluid, F_i = V_i K sum_j mu pi_ij grad_i W_ij V_j, walls at u = 0
-// (numerics.md section 4), by brute force over all pairs.
+// (docs/theory.md "The equations as composed terms"), by brute force over all pairs.
 double viscousPowerFromForce(const State& s)
 {
     const double K = 8.0, mu = s.fluid.rho0 * s.fluid.nu;

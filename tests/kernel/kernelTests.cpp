@@ -1,5 +1,5 @@
 // Tests of the Wendland C2 kernel: normalisation, derivative, support, gradient direction and
-// the lattice sums (Shepard, gradient, renormalisation matrix) of numerics.md sections 1-2.
+// the lattice sums (Shepard, gradient, renormalisation matrix) of docs/theory.md "The equations as composed terms".
 #include "core/error.hpp"
 #include "kernel/wendlandC2.hpp"
 

@@ -1,4 +1,4 @@
-// The renormalisation pre-pass (numerics.md section 2): L_i = M_i^{-1} and the renormalised gradient
+// The renormalisation pre-pass (docs/theory.md "The equations as composed terms"): L_i = M_i^{-1} and the renormalised gradient
 // on perturbed 2D/3D lattice blocks, interior and truncated support, the determinant floor, walls.
 #include "kernel/wendlandC2.hpp"
 #include "latticeScene.hpp"

@@ -1,5 +1,5 @@
 // The pair terms of the equations (libsph/terms) on lattice blocks: conservative pressure gradient,
-// centred continuity, laminar viscous force, delta density diffusion (numerics.md sections 2-4).
+// centred continuity, laminar viscous force, delta density diffusion (docs/theory.md "The equations as composed terms").
 #include "kernel/wendlandC2.hpp"
 #include "latticeScene.hpp"
 #include "models/model.hpp"
@@ -84,7 +84,7 @@ template <int D> struct Lattice {
         }
     }
 
-    // The lattice matrix M_i[a][b] = sum_j d_a W_ij (x_j - x_i)_b V_j (numerics.md section 2).
+    // The lattice matrix M_i[a][b] = sum_j d_a W_ij (x_j - x_i)_b V_j (docs/theory.md "The equations as composed terms").
     [[nodiscard]] Mat<D> M(std::size_t i) const
     {
         Mat<D> m = Mat<D>::Zero();
@@ -251,7 +251,7 @@ TEST_CASE("laminar viscous force: zero for a linear velocity, nu lap(u) for a sh
             lat.set.velocity[i] = Vec<2>(c * y * y, 0.0);
         }
         lat.evaluate(viscous);
-        // K = 2 (d + 2) makes sum_j pi_ij grad W V_j -> nu (lap u + 2 grad div u) (numerics.md
+        // K = 2 (d + 2) makes sum_j pi_ij grad W V_j -> nu (lap u + 2 grad div u) (docs/theory.md
         // section 4); div u = 0 here, so du/dt -> nu (2c, 0). For this quadratic field the
         // discrete term is exactly K nu c sum_j V_j (-F_ij) a^2 b^2 / (r^2 + eta^2), (a, b) = r_ij,
         // F = (dW/dr)/r: the continuum value times the lattice fourth moment
@@ -341,7 +341,7 @@ TEST_CASE("delta density diffusion: a linear density gives only the eta residual
 
 TEST_CASE("delta density diffusion: the pair flux is antisymmetric, sum_i V_i D_i = 0", "[operators][terms]")
 {
-    // psi_ij = psi_ji and grad_i W_ij = -grad_j W_ji: what i gains, j loses (numerics.md 3a).
+    // psi_ij = psi_ji and grad_i W_ij = -grad_j W_ji: what i gains, j loses (docs/theory.md "The equations as composed terms").
     for (double hdx : {2.0, 1.4142}) {
         Lattice<2> lat(16, hdx, 0.2, 5u);
         std::mt19937 rng(42u);

@@ -1,4 +1,4 @@
-// Unit tests of the Riemann-SPH pieces (numerics.md section 7, terms/riemannFluxes.hpp,
+// Unit tests of the Riemann-SPH pieces (docs/theory.md "Riemann-SPH", terms/riemannFluxes.hpp,
 // terms/slopeLimiter.hpp): star states against the exact linear acoustic solution, the split of the
 // pair fluxes into centred + diffusive parts, the limiters on their defining cases, the MUSCL
 // reconstruction (no diffusion of a linear field), the conservation and the sign of the powers.
@@ -77,7 +77,7 @@ TEST_CASE("acoustic star state equals the exact linear acoustic solution at the 
                    << star.u << "), exact (" << exact[0] << ", " << exact[1] << ")");
         CHECK(star.p == Approx(exact[0]).margin(1e-9 * Z));
         CHECK(star.u == Approx(exact[1]).margin(1e-12));
-        // Equal impedance: the closed forms of numerics.md section 7.
+        // Equal impedance: the closed forms of docs/theory.md "Riemann-SPH".
         CHECK(star.u == Approx(0.5 * (s.uL + s.uR) + (s.pL - s.pR) / (2.0 * Z)).margin(1e-12));
         CHECK(star.p == Approx(0.5 * (s.pL + s.pR) + 0.5 * Z * (s.uL - s.uR)).margin(1e-9 * Z));
 

@@ -140,7 +140,7 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
     os << line;
     if (gap > closureAim)
         os << "    (above 1 % of dE, the study's aim: the run's time-integration error; a smaller cfl\n"
-              "     (system/controlDict) closes it, docs/sloshing.md \"Closure of the balance\")\n";
+              "     (system/controlDict) closes it, docs/results/heaveSloshing.md \"Results\")\n";
     const double T = ref.period();
     // A last period that the run ends less than 1 % of T short of (an endTime rounded to the
     // digits one types: 25 T = 3.84025 s run to 3.84 s) is reported up to the last time.
