@@ -17,5 +17,6 @@ echo "load before: $(cut -d' ' -f1-3 /proc/loadavg), threads ${OMP_NUM_THREADS:-
 "$bin/sphFoam" -case "$work/c" -noVTK -set model=deltaSPH -set hdx="$hdx" -set endTime=0.5 -set writeInterval=0.5 \
     > "$work/c/log.sphFoam"
 grep -E '^(sphFoam:|Wall guard|End:)' "$work/c/log.sphFoam"
-awk '/^End:/ { printf "wall time per simulated second: %.1f s\n", $5 / 0.5 }' "$work/c/log.sphFoam"
+wall=$("$root/etc/python" "$root/etc/plot/runSummary.py" "$work/c" wallTime)
+awk -v w="$wall" 'BEGIN { printf "wall time per simulated second: %.1f s\n", w / 0.5 }'
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -16,7 +16,7 @@ cp -r "$here/case" "$work/c"
 endTime=$(awk -v hdx="$hdx" 'BEGIN { printf "%.10g", 4 * hdx * 0.01 / 88.4 }')
 OMP_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" "$bin/sphFoam" -case "$work/c" -noVTK \
     -set endTime="$endTime" -set writeInterval=1e9 -set hdx="$hdx" -set model="$model" > "$work/log.sphFoam" 2> "$work/log.valgrind"
-steps=$(awk '/^End:/ {print $2}' "$work/log.sphFoam")
+steps=$("$root/etc/python" "$root/etc/plot/runSummary.py" "$work/c" steps)
 total=$(callgrind_annotate "$work/cg.out" 2>/dev/null | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1}')
 echo "model $model, hdx $hdx, 20000 fluid particles, $steps steps"
 awk -v t="$total" -v s="$steps" 'BEGIN { printf "instructions per particle per RK stage: %.0f\n", t / (s * 4 * 20000) }'

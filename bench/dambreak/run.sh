@@ -31,10 +31,8 @@ run() {   # name dim dx hdx threads [caseSetup -set ...]
     local fluid walls us nsteps rss
     fluid=$(awk '/fluid particles/ {print $3; exit}' "$c/log.caseSetup")
     walls=$(awk '/wall particles/ {print $3; exit}' "$c/log.caseSetup")
-    nsteps=$(awk '/^End:/ {print $2}' "$c/log.sphFoam")
-    us=$(awk '/^End:/ { for (k = 2; k <= NF; ++k) if ($k == "us") print $(k - 1) }' "$c/log.sphFoam")
+    read -r nsteps us wall < <("$root/etc/python" "$root/etc/plot/runSummary.py" "$c" steps usPerParticlePerStage wallTime | paste -sd' ')
     rss=$(cat "$c/rss")
-    wall=$(awk '/^End:/ {print $5}' "$c/log.sphFoam")
     printf "%-10s %-4s %8s %8s %3s %6s %6s %10s %8s %10.1f\n" "$name" "${dim}D" "$fluid" "$walls" "$threads" "$hdx" \
         "$nsteps" "$us" "$wall" "$(awk -v r="$rss" 'BEGIN { print r / 1024 }')"
 }

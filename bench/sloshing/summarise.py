@@ -23,14 +23,19 @@ postProcessing/energy/<t0>/energy.dat); a run that did not finish gets its error
 
 A run continued in segments (stopped by a signal, then `startFrom latestTime`) is added up over
 its logs log.sphFoam and log.sphFoam.<k>: steps, wall time and guard corrections are summed over
-the segments from step 0 to the end. A stop line of a build before the stop line named its wall
+the segments from step 0 to the end; where a segment has sphFoam's run summary
+(postProcessing/solverPerformance/<startTime>/runSummary.json) its steps and wall time come from it. A stop line of a build before the stop line named its wall
 time has its segment's time estimated from the segment's last progress line (steps over the
 particle-steps rate), and so has a segment killed without a stop line, up to the step the next
 segment starts from (its guard count is then unknown, "?"); the table marks such a wall time
 with "~"."""
+import os
 import pathlib
 import re
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "etc", "plot"))
+import sphCase  # noqa: E402
 
 argv = sys.argv[1:]
 cflDefault = None   # --cfl X: the Courant number of logs that do not name it
@@ -92,6 +97,12 @@ def segments(case):
             if seg["start"] not in found or (seg["end"] or -1) > (found[seg["start"]]["end"] or -1):
                 found[seg["start"]] = seg
     segs = [found[k] for k in sorted(found)]
+    # sphFoam's run summaries (runSummary.json, one per segment) give the exact step and wall time.
+    summaries = {r["startStep"]: r for r in sphCase.run_summaries(str(case))}
+    for seg in segs:
+        r = summaries.get(seg["start"])
+        if r:
+            seg.update(end=r["step"], wall=r["wallTime"], finished=r["status"] == "finished", estimated=False)
     # A segment killed without a stop line (SIGKILL, a lost machine) ends where the next one, started
     # from its last written time folder, begins; its time to there is estimated from its rate.
     for seg, following in zip(segs, segs[1:]):

@@ -100,10 +100,9 @@ def status(case):
     if not os.path.isfile(log):
         return {"status": "not run"}
     lines = open(log).read().splitlines()
-    end = [l for l in lines if l.startswith("End:")]
-    if end:
-        m = re.match(r"End: (\d+) steps in ([0-9.]+) s wall time", end[-1])
-        return {"status": "survived", "steps": int(m.group(1)), "wall": float(m.group(2))}
+    summary = sphCase.run_summary(case)   # sphFoam's runSummary.json
+    if summary and summary["status"] == "finished":
+        return {"status": "survived", "steps": summary["steps"], "wall": summary["wallTime"]}
     errors = [l for l in lines if "error" in l.lower()]
     if errors:
         steps = [int(s) for s in re.findall(r"step (\d+)", "\n".join(lines))]

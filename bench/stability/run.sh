@@ -19,7 +19,7 @@
 #   heaveCoarse        heave sloshing, N 10, 25 periods
 #   heaveFine          heave sloshing, N 50, one period
 # Environment: SPH_BIN (bin folder), STAB_WORK (default bench/stability/runs), MODELS (default
-# all five), CASES (default all), OMP_NUM_THREADS (default 1). A case whose log ends with "End:"
+# all five), CASES (default all), OMP_NUM_THREADS (default 1). A case whose run summary says finished
 # is kept (a rerun only re-analyses); a failed one is run again.
 here=$(cd "$(dirname "$0")" && pwd)
 export VAL_WORK=${STAB_WORK:-$here/runs}

@@ -76,11 +76,11 @@ def case_info(case):
     info["run"] = run
     log = os.path.join(case, "log.sphFoam")
     lines = open(log).read().splitlines() if os.path.isfile(log) else []
-    end = [l for l in lines if l.startswith("End:")]
-    if end:
-        m = re.match(r"End: (\d+) steps in ([0-9.]+) s wall time .* ([0-9.eE+-]+) us per particle per RK stage", end[-1])
-        info.update(status="done", steps=int(m.group(1)), wall=float(m.group(2)), us=float(m.group(3)))
-    elif run.get("failed") or any("error" in l for l in lines[-3:]):
+    summary = sphCase.run_summary(case)   # sphFoam's runSummary.json
+    if summary and summary["status"] == "finished":
+        info.update(status="done", steps=summary["steps"], wall=summary["wallTime"],
+                    us=summary["usPerParticlePerStage"] or 0.0)
+    elif (summary and summary["status"] == "failed") or run.get("failed") or any("error" in l for l in lines[-3:]):
         info.update(status="failed", message=lines[-1] if lines else "")
     else:
         info["status"] = "running"

@@ -1,5 +1,5 @@
 # Shared by the validation scripts (sourced): paths, and runCase, which sets up and runs one
-# case unless its log.sphFoam already ends with an "End:" line (then it only re-analyses).
+# case unless its run summary says it finished (then it only re-analyses).
 set -euo pipefail
 VAL_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 SPH_ROOT=$(cd "$VAL_DIR/../.." && pwd)
@@ -16,8 +16,8 @@ for app in caseSetup sphFoam; do
     [ -x "$SPH_BIN/$app" ] || { echo "$(basename "$0"): error: no $SPH_BIN/$app (set SPH_BIN to the bin folder of a build)" >&2; exit 1; }
 done
 
-# done CASE: true when log.sphFoam ends with the solver's "End:" line.
-caseDone() { [ -f "$1/log.sphFoam" ] && tail -n 1 "$1/log.sphFoam" | grep -q '^End:'; }
+# done CASE: true when the latest run summary of CASE (runSummary.json) says finished.
+caseDone() { [ "$("$SPH_ROOT/etc/python" "$SPH_ROOT/etc/plot/runSummary.py" "$1" status 2>/dev/null)" = finished ]; }
 
 # runCase CASE "caseSetup -set args" "sphFoam -set args": the case folder must already hold
 # system/ and constant/ (prepared by the caller). Writes log.caseSetup, log.sphFoam and

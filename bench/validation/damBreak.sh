@@ -11,8 +11,8 @@
 #   then: etc/python bench/validation/analyse.py buchner front
 #
 # Environment: SPH_BIN, VAL_WORK, MODELS, OMP_NUM_THREADS as for hydrostatic.sh.
-# Cases: $VAL_WORK/buchner/<model>-N<N>, $VAL_WORK/front/<model>-N<N>; a case whose log.sphFoam
-# ends with "End:" is kept (a rerun only re-analyses).
+# Cases: $VAL_WORK/buchner/<model>-N<N>, $VAL_WORK/front/<model>-N<N>; a case whose run summary
+# says finished is kept (a rerun only re-analyses).
 . "$(dirname "$0")/common.sh"
 study=${1:-all}; [ $# -gt 0 ] && shift
 resolutions=${*:-"25 50 100"}

@@ -7,7 +7,7 @@
 #
 # Environment: SPH_BIN (bin folder, default <repo>/build/bin), VAL_WORK (work folder, default
 # bench/validation/runs), MODELS (default "standardSPH deltaSPH"), OMP_NUM_THREADS (default 2).
-# Cases: $VAL_WORK/hydrostatic/<model>-N<H/dx>; a case whose log.sphFoam ends with "End:" is kept.
+# Cases: $VAL_WORK/hydrostatic/<model>-N<H/dx>; a case whose run summary says finished is kept.
 # C0=62.6 (diagnostic: is the error O(dx) or O(g H / c0^2)?) runs with that sound speed instead,
 # still 20 000 steps, in cases <model>-N<H/dx>-c0<C0>.
 . "$(dirname "$0")/common.sh"

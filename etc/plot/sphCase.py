@@ -71,3 +71,25 @@ def kernel_pairs(x, h):
     q = np.linalg.norm(rij, axis=1) / h
     alpha = 7.0 / (4.0 * np.pi * h * h)
     return i, j, rij, alpha * (1.0 - 0.5 * q) ** 4 * (2.0 * q + 1.0), -5.0 * alpha / (h * h) * (1.0 - 0.5 * q) ** 3
+
+
+def run_summaries(case):
+    """sphFoam's run summaries, one per run segment, by start time: the JSON objects of
+    postProcessing/solverPerformance/<startTime>/runSummary.json (docs/case-format.md)."""
+    import json
+    root = os.path.join(case, "postProcessing", "solverPerformance")
+    if not os.path.isdir(root):
+        return []
+    out = []
+    for start in sorted(os.listdir(root), key=float):
+        path = os.path.join(root, start, "runSummary.json")
+        if os.path.isfile(path):
+            with open(path) as f:
+                out.append(json.load(f))
+    return out
+
+
+def run_summary(case):
+    """The latest run segment's summary (a dict), or None when sphFoam has not run."""
+    runs = run_summaries(case)
+    return runs[-1] if runs else None
