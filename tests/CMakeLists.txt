@@ -61,3 +61,10 @@ foreach(area core dictionary case io kernel neighbour setup operators freeSurfac
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The documentation: every table equals its CSV (bench/results/renderTables.py), every figure under
+# docs/ is shown by a page, no page names a missing image, and no file under docs/ exceeds 40 KB.
+add_test(NAME "docs: tables match their CSVs, figures referenced, files under 40 KB"
+  COMMAND sh -c "'${PROJECT_SOURCE_DIR}/etc/python' bench/results/renderTables.py --check || exit 1; big=$(find docs -type f -size +40000c); if [ -n \"$big\" ]; then echo \"over 40 KB: $big\"; exit 1; fi"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("docs: tables match their CSVs, figures referenced, files under 40 KB" PROPERTIES LABELS unit)
