@@ -9,8 +9,8 @@
 #include "case/timeFolders.hpp"
 #include "core/particleSet.hpp"
 #include "kernel/wendlandC2.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/stageFields.hpp"
 
 #include <array>
 #include <vector>

@@ -1,3 +1,4 @@
 list(APPEND SPH_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/error.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/lattice.cpp
 )

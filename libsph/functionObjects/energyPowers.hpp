@@ -1,6 +1,6 @@
 // The powers of the discrete energy balance at one RK stage (numerics.md section 10,
 // docs/theory.md "Discrete energy balance"), from the stage's own fields:
-//   part k of the model (models/energyRole.hpp):
+//   part k of the model (stage/energyRole.hpp):
 //       P_k = sum_i m_i [u_i . (du_i/dt)_k + (p_i / rho_i^2) (drho_i/dt)_k]      (fluid i)
 //   P_NF    = -sum_i m_i a_tank(t) . u_i
 //   P_shift = -sum_i m_i g . du_i        (particles move with u + du: the potential energy's share of du)
@@ -13,8 +13,8 @@
 // wall particles' pressure: the exchange parts cancel among fluid particles), and
 // P_N = sum of the numerical parts + P_wall + P_shift.
 #pragma once
-#include "models/energyRole.hpp"
 #include "solver/stageObserver.hpp"
+#include "stage/energyRole.hpp"
 
 #include <vector>
 

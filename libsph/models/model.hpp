@@ -3,12 +3,12 @@
 // energy budget only) the same terms are evaluated part by part.
 #pragma once
 #include "kernel/wendlandC2.hpp"
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
 #include "models/pairLoop.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
-#include "operators/shiftingVelocity.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
+#include "stage/shiftingSettings.hpp"
+#include "stage/stageFields.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -30,7 +30,7 @@ public:
                        const WendlandC2<D>& kernel, Rates<D>& out) const = 0;
 
     // Energy diagnostics (numerics.md section 10; run only by an `energy` function object): the
-    // model's terms as energy parts (models/energyRole.hpp), whose rates add up to rates().
+    // model's terms as energy parts (stage/energyRole.hpp), whose rates add up to rates().
     [[nodiscard]] virtual std::vector<EnergyPart> energyParts() const = 0;
     // out (resized to energyParts().size(), each to f.size) gets each part's rates, fluid
     // particles only, from one neighbour pass with the same stage fields as rates().

@@ -1,12 +1,12 @@
 // The pair loop of a model: one fold over a tuple of terms, gathered per fluid particle and
 // parallelised over particles with OpenMP (no write races). With PerTerm the I-th term finishes
-// into out[I] (the energy budget's per-part rates, models/energyRole.hpp); otherwise every term
+// into out[I] (the energy budget's per-part rates, stage/energyRole.hpp); otherwise every term
 // finishes into out[0] (the model's rates).
 #pragma once
 #include "kernel/wendlandC2.hpp"
-#include "models/needs.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 
 #include <cmath>
 #include <cstddef>

@@ -2,7 +2,7 @@
 // models with particle shifting (deltaStarSPH, rhodSPH); all keys optional.
 #pragma once
 #include "dictionary/dictionary.hpp"
-#include "operators/shiftingVelocity.hpp"
+#include "stage/shiftingSettings.hpp"
 
 namespace sph {
 

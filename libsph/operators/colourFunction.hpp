@@ -2,8 +2,8 @@
 // colour: ~1 inside the fluid, ~0.5 on a flat free surface, 0 beyond 2h) sampled on a regular grid.
 #pragma once
 #include "kernel/wendlandC2.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/stageFields.hpp"
 
 #include <array>
 #include <vector>

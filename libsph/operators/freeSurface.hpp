@@ -2,8 +2,8 @@
 // the free-surface flags (eigenvalue thresholds + scan test), the band near the surface and the inner set.
 #pragma once
 #include "kernel/wendlandC2.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/stageFields.hpp"
 
 #include <cstdint>
 #include <vector>

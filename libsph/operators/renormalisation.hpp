@@ -3,8 +3,8 @@
 // ill-conditioned), and the renormalised gradient <grad f>^L_i = L_i sum_j (f_j - f_i) grad_i W_ij V_j.
 #pragma once
 #include "kernel/wendlandC2.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/stageFields.hpp"
 
 #include <vector>
 

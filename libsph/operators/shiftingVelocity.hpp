@@ -6,20 +6,14 @@
 // wall condition, docs/theory.md "Shifting at a wall").
 #pragma once
 #include "kernel/wendlandC2.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/shiftingSettings.hpp"
+#include "stage/stageFields.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace sph {
-
-struct ShiftingSettings {
-    double R = 0.2;            // anti-clustering coefficient
-    double n = 4.0;            // its exponent
-    double lengthOverH = 2.0;  // l / h
-    double Uref = 0.0;         // velocity scale Ma c0 = max(Uref, max|u|) [m/s]
-};
 
 // surface / band / normal come from the free-surface detection (numerics.md 6); all null for a
 // scene without free surface (then the full shift applies everywhere).

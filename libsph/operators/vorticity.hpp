@@ -3,8 +3,8 @@
 // Used by the vorticityField utility and by the energy function object (enstrophy power).
 #pragma once
 #include "kernel/wendlandC2.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/stageFields.hpp"
 
 #include <vector>
 

@@ -2,8 +2,8 @@
 #include "setup/initialState.hpp"
 
 #include "core/error.hpp"
+#include "core/lattice.hpp"
 #include "setup/initialFields.hpp"
-#include "setup/lattice.hpp"
 
 #include <cmath>
 #include <iomanip>

@@ -4,9 +4,9 @@
 // momentum    (rho0/rho_i) [ sum_j (u_j (du_j.grad W) + u_i (du_i.grad W)) V_j  - u_i sum_j (du_j - du_i).grad W V_j ]
 //             (<div(rho u x du)> - u <div(rho du)>, weakly-compressible rho ~ rho0 as in the public delta-LES code).
 #pragma once
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
-#include "models/stageFields.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 
 namespace sph {
 

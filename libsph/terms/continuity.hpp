@@ -1,9 +1,9 @@
 // Centred continuity term: d(rho_i)/dt = -rho_i sum_j (u_j - u_i) . grad_i W_ij V_j
 // (numerics.md section 3a, first term). Walls enter with their wall velocity.
 #pragma once
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
-#include "models/stageFields.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 
 namespace sph {
 

@@ -5,9 +5,9 @@
 // particles psi_ij = psi_ji and grad_i W_ij = -grad_j W_ji: the pair flux is antisymmetric.
 // (The adaptive delta-LES form below still acts between fluid particles only.)
 #pragma once
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
-#include "models/stageFields.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 
 namespace sph {
 

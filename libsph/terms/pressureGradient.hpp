@@ -2,11 +2,11 @@
 // conservative <grad p>^C_i = sum_j (p_i + p_j) grad_i W_ij V_j, du_i/dt -= <grad p>_i / rho_i.
 // renormalised <grad p>^L_i and the hybrid <grad p>*_i below.
 #pragma once
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
 
 #include <tuple>
-#include "models/stageFields.hpp"
+#include "stage/stageFields.hpp"
 
 namespace sph {
 
@@ -125,7 +125,7 @@ public:
         }
         out.dudt[i] -= gradient / f.density[i];
     }
-    // Energy parts (models/energyRole.hpp): the conservative gradient, whose power the centred
+    // Energy parts (stage/energyRole.hpp): the conservative gradient, whose power the centred
     // continuity cancels, and the correction of the inner particles.
     [[nodiscard]] std::tuple<ConservativePressureGradient<D>, HybridPressureCorrection<D>> energyParts() const
     {

@@ -13,9 +13,9 @@
 // difference, so the powers sum_i (m_i p_i / rho_i^2) Theta^rho_i and sum_i m_i u_i . Theta^u_i are
 // non-positive pair by pair (the energy budget can evaluate them with these terms alone).
 #pragma once
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
-#include "models/stageFields.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 #include "terms/slopeLimiter.hpp"
 
 #include <algorithm>

@@ -3,9 +3,9 @@
 // K = 2 (d + 2). Walls enter with their ghost velocity (no-slip or free-slip,
 // boundary/wallVelocity.hpp). Left out of a model when nu = 0.
 #pragma once
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
-#include "models/stageFields.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 
 #include <cstddef>
 #include <tuple>

@@ -1,7 +1,7 @@
 // The largest decay rate of an SPH diffusion on a lattice (time/diffusionStability.hpp).
 #include "time/diffusionStability.hpp"
 
-#include "setup/lattice.hpp"
+#include "core/lattice.hpp"
 
 #include <array>
 #include <cmath>

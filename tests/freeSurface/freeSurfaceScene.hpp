@@ -3,11 +3,11 @@
 #pragma once
 #include "kernel/wendlandC2.hpp"
 #include "latticeScene.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
 #include "neighbour/reorder.hpp"
 #include "operators/freeSurface.hpp"
 #include "operators/renormalisation.hpp"
+#include "stage/stageFields.hpp"
 
 #include <array>
 #include <cmath>

@@ -2,10 +2,10 @@
 // on perturbed 2D/3D lattice blocks, interior and truncated support, the determinant floor, walls.
 #include "kernel/wendlandC2.hpp"
 #include "latticeScene.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
 #include "neighbour/reorder.hpp"
 #include "operators/renormalisation.hpp"
+#include "stage/stageFields.hpp"
 
 #include <Eigen/LU>
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 #pragma once
 #include "core/particleSet.hpp"
 #include "core/vec.hpp"
-#include "models/stageFields.hpp"
+#include "stage/stageFields.hpp"
 
 #include <cmath>
 #include <random>

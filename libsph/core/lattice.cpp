@@ -1,5 +1,5 @@
 // Lattice coordinates along one axis.
-#include "setup/lattice.hpp"
+#include "core/lattice.hpp"
 
 #include <cmath>
 

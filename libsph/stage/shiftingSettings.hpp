@@ -1,0 +1,15 @@
+// The constants of the particle-shifting velocity (operators/shiftingVelocity.hpp), read from
+// `shifting { R 0.2; n 4; lengthOverH 2; Uref 0; }` of system/sphSchemes by the models that
+// shift (models/shiftingSettingsReader.hpp) and kept in their pre-pass constants.
+#pragma once
+
+namespace sph {
+
+struct ShiftingSettings {
+    double R = 0.2;            // anti-clustering coefficient
+    double n = 4.0;            // its exponent
+    double lengthOverH = 2.0;  // l / h
+    double Uref = 0.0;         // velocity scale Ma c0 = max(Uref, max|u|) [m/s]
+};
+
+} // namespace sph
