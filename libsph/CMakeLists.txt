@@ -1,39 +1,125 @@
-# libsph: the shared library behind every application.
-# Three object parts: sphCore (numerics, dictionaries, case handling; no VTK/HDF5), sphIo
-# (HDF5 particle files, VTK .vtp/.pvd) and sphApp (solver run control, function objects that
-# write files). Tests of the numerical core link sphCore only.
+# libsph: the shared library behind every application, built in layers (docs/architecture.md).
+#
+# layers.txt names, for each folder of libsph/, its layer and the folders it may include. Each
+# folder F becomes:
+#   sph_F_headers  INTERFACE: the include root build/libsph/layers/F, which holds F/ and nothing
+#                  else, plus sph_D_headers of each folder D that F may include;
+#   sph_F          OBJECT: F's .cpp files, compiled against sph_F_headers only (an INTERFACE
+#                  library when F is header-only);
+#   sph_F_check    OBJECT: one generated file that includes every header of F, so that a header
+#                  including a folder F may not use fails to compile even if no .cpp includes it.
+# A file of F that includes a folder outside its row (terms/ including io/ or models/) therefore
+# does not compile: the folder is not on its include path.
+#
+# The layers are real targets too, static libraries of their folders' objects, each linking only
+# the layer below it:
+#   sphCore         core/                                        (Eigen, muparser, Boost, OpenMP)
+#   sphDictionary   dictionary/ case/                            -> sphCore
+#   sphNumerics     kernel/ neighbour/ stage/ time/ physics/ boundary/ operators/ terms/ models/
+#                   setup/ solver/ functionObjects/  (no VTK/HDF5) -> sphDictionary
+#   sphIo           io/ (HDF5 particle files, VTK .vtp/.pvd)     -> sphNumerics
+#   sphApplication  application/ (solver run, post-processing)   -> sphIo
+# Tests of the numerical parts link sphNumerics. The applications link `sph`, one shared library
+# of every folder's objects, whose include root is libsph/ itself.
 
-set(SPH_CORE_SOURCES)
-set(SPH_IO_SOURCES)
-set(SPH_APP_SOURCES)
-foreach(part core dictionary case physics kernel neighbour operators models terms boundary time solver functionObjects setup io application)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}/sources.cmake)
+set(SPH_LAYER_FOLDERS)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/layers.txt layerLines REGEX "^[A-Za-z]")
+foreach(line IN LISTS layerLines)
+  if(NOT line MATCHES "^([A-Za-z]+)[ \t]+([A-Za-z]+)[ \t]*:(.*)$")
+    message(FATAL_ERROR "libsph/layers.txt: cannot read the line '${line}'")
   endif()
+  set(folder ${CMAKE_MATCH_1})
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+    continue()   # solvers, utilities: outside libsph/
+  endif()
+  string(STRIP "${CMAKE_MATCH_3}" uses)
+  separate_arguments(uses UNIX_COMMAND "${uses}")
+  list(APPEND SPH_LAYER_FOLDERS ${folder})
+  set(layerOf_${folder} ${CMAKE_MATCH_2})
+  set(usesOf_${folder} ${uses})
 endforeach()
 
 configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sph/version.hpp @ONLY)
 
-add_library(sphCore OBJECT ${SPH_CORE_SOURCES})
-set_target_properties(sphCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(sphCore PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/libsph>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
-target_link_libraries(sphCore PUBLIC Eigen3::Eigen muparser::muparser Boost::program_options)
+set(layerRoots ${CMAKE_CURRENT_BINARY_DIR}/layers)
+foreach(folder IN LISTS SPH_LAYER_FOLDERS)
+  # The folder's sources (sources.cmake appends them to SPH_SOURCES; the io/, case/ and
+  # application/ lists still use their former names SPH_CORE/IO/APP_SOURCES).
+  set(SPH_SOURCES)
+  set(SPH_CORE_SOURCES)
+  set(SPH_IO_SOURCES)
+  set(SPH_APP_SOURCES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${folder}/sources.cmake)
+  endif()
+  set(sourcesOf_${folder} ${SPH_SOURCES} ${SPH_CORE_SOURCES} ${SPH_IO_SOURCES} ${SPH_APP_SOURCES})
+
+  # The include root that shows this folder alone.
+  set(root ${layerRoots}/${folder})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  if(folder STREQUAL "core")   # the generated sph/version.hpp belongs to core
+    file(CREATE_LINK ${CMAKE_CURRENT_BINARY_DIR}/generated/sph ${root}/sph SYMBOLIC)
+  endif()
+
+  add_library(sph_${folder}_headers INTERFACE)
+  target_include_directories(sph_${folder}_headers INTERFACE $<BUILD_INTERFACE:${root}>)
+  foreach(use IN LISTS usesOf_${folder})
+    if(NOT TARGET sph_${use}_headers)
+      message(FATAL_ERROR "libsph/layers.txt: ${folder} uses '${use}', which is not a folder listed above it")
+    endif()
+    target_link_libraries(sph_${folder}_headers INTERFACE sph_${use}_headers)
+  endforeach()
+
+  if(sourcesOf_${folder})
+    add_library(sph_${folder} OBJECT ${sourcesOf_${folder}})
+    set_target_properties(sph_${folder} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_link_libraries(sph_${folder} PUBLIC sph_${folder}_headers)
+  endif()
+
+  # Every header of the folder compiled on its own include roots.
+  file(GLOB headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.hpp)
+  set(check "// Generated by libsph/CMakeLists.txt: the headers of ${folder}/ on its include roots.\n")
+  foreach(header IN LISTS headers)
+    string(APPEND check "#include \"${header}\"\n")
+  endforeach()
+  file(CONFIGURE OUTPUT ${layerRoots}/check/${folder}.cpp CONTENT "${check}")
+  add_library(sph_${folder}_check OBJECT ${layerRoots}/check/${folder}.cpp)
+  target_link_libraries(sph_${folder}_check PRIVATE sph_${folder}_headers)
+endforeach()
+
+# External libraries: core carries those every layer may use; io alone sees HDF5 and VTK.
+target_link_libraries(sph_core_headers INTERFACE Eigen3::Eigen muparser::muparser Boost::program_options)
 if(SPH_WITH_OPENMP)
-  target_link_libraries(sphCore PUBLIC OpenMP::OpenMP_CXX)
+  target_link_libraries(sph_core_headers INTERFACE OpenMP::OpenMP_CXX)
 endif()
+target_link_libraries(sph_io PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
+target_link_libraries(sph_io_check PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
 
-add_library(sphIo OBJECT ${SPH_IO_SOURCES})
-set_target_properties(sphIo PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(sphIo PUBLIC sphCore PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
+# The layers: core -> dictionary -> numerics -> io -> application.
+set(below)
+set(allObjects)
+foreach(layer Core Dictionary Numerics Io Application)
+  string(TOLOWER ${layer} layerWord)
+  set(objects)
+  set(headers)
+  foreach(folder IN LISTS SPH_LAYER_FOLDERS)
+    if(layerOf_${folder} STREQUAL layerWord)
+      list(APPEND headers sph_${folder}_headers)
+      if(TARGET sph_${folder})
+        list(APPEND objects $<TARGET_OBJECTS:sph_${folder}>)
+      endif()
+    endif()
+  endforeach()
+  add_library(sph${layer} STATIC ${objects})
+  set_target_properties(sph${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(sph${layer} PUBLIC ${headers} ${below})
+  list(APPEND allObjects ${objects})
+  set(below sph${layer})
+endforeach()
+target_link_libraries(sphIo PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
 
-# sphApp: what applications share on top of both (run control of the solver).
-add_library(sphApp OBJECT ${SPH_APP_SOURCES})
-set_target_properties(sphApp PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(sphApp PUBLIC sphCore)
-
-add_library(sph SHARED $<TARGET_OBJECTS:sphCore> $<TARGET_OBJECTS:sphIo> $<TARGET_OBJECTS:sphApp>)
+add_library(sph SHARED ${allObjects})
 target_link_libraries(sph PUBLIC Eigen3::Eigen muparser::muparser Boost::program_options
                       PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
 if(SPH_WITH_OPENMP)

@@ -1,5 +1,5 @@
 # The OpenFOAM-syntax dictionary: tokenizer, parser, typed lookup, overrides, suggestions.
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/tokenizer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/format.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dictionary.cpp

@@ -1,4 +1,4 @@
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/schemeSettings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/modelRegistry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lesSettings.cpp

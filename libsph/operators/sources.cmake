@@ -1,4 +1,4 @@
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/renormalisation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shiftingVelocity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/freeSurface.cpp

@@ -1,4 +1,4 @@
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/fluidProperties.cpp
   ${CMAKE_CURRENT_LIST_DIR}/motionSettings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tankMotion.cpp

@@ -1,4 +1,4 @@
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/controlSettings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fluidSolver.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stagePreparation.cpp

@@ -1,3 +1,3 @@
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/diffusionStability.cpp
 )

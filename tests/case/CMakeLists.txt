@@ -1,2 +1,2 @@
 sph_test(caseTests SOURCES timeNameTests.cpp timeSelectionTests.cpp commandLineTests.cpp overrideTests.cpp
-         LIBS sphCore LABELS unit)
+         LIBS sphNumerics LABELS unit)

@@ -1,2 +1,2 @@
 # Unit tests of the Wendland C2 kernel.
-sph_test(kernelTests SOURCES kernelTests.cpp LIBS sphCore LABELS unit)
+sph_test(kernelTests SOURCES kernelTests.cpp LIBS sphNumerics LABELS unit)

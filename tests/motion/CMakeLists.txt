@@ -1,3 +1,3 @@
 # Tank motion laws (heave, table spline, spring-mounted tank) and their coupling to the solver.
-sph_test(motionTests SOURCES motionLawTests.cpp LIBS sphCore)
-sph_test(motionPhysicsTests SOURCES springTankPhysicsTests.cpp LIBS sphCore LABELS physics)
+sph_test(motionTests SOURCES motionLawTests.cpp LIBS sphNumerics)
+sph_test(motionPhysicsTests SOURCES springTankPhysicsTests.cpp LIBS sphNumerics LABELS physics)

@@ -1,1 +1,1 @@
-sph_test(setupTests SOURCES initialStateTests.cpp setupSettingsTests.cpp LIBS sphCore LABELS unit)
+sph_test(setupTests SOURCES initialStateTests.cpp setupSettingsTests.cpp LIBS sphNumerics LABELS unit)

@@ -1,2 +1,2 @@
 # Small physics tests of FluidSolver: conservation, hydrostatics, failure stop, time step.
-sph_test(solverTests SOURCES conservationTests.cpp diffusionStabilityTests.cpp stepControlTests.cpp wallGuardTests.cpp wallVelocityTests.cpp LIBS sphCore LABELS physics)
+sph_test(solverTests SOURCES conservationTests.cpp diffusionStabilityTests.cpp stepControlTests.cpp wallGuardTests.cpp wallVelocityTests.cpp LIBS sphNumerics LABELS physics)

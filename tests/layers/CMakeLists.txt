@@ -1,0 +1,13 @@
+# The layers of libsph/layers.txt (docs/architecture.md): every include checked against the table,
+# and the build's include roots shown to refuse a wrong one.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "layers: every include follows libsph/layers.txt"
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/checkLayers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties("layers: every include follows libsph/layers.txt" PROPERTIES LABELS unit)
+
+# terms/ compiled on its own include roots (as libsph/CMakeLists.txt builds it) does not find io/.
+add_test(NAME "layers: the build refuses terms/ including io/"
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_BINARY_DIR}/libsph/layers/terms
+          -x c++ ${CMAKE_CURRENT_SOURCE_DIR}/termsIncludingIo.cpp)
+set_tests_properties("layers: the build refuses terms/ including io/" PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "io/particleFile.hpp: No such file")
