@@ -1,7 +1,9 @@
-// riemannSPH and rhodSPH, one composition per limiter (the limiter is a type of the terms, so
-// the pair loop has no branch on it).
-#include "models/riemannModels.hpp"
-
+// riemannSPH and rhodSPH (Table I, docs/architecture.md), each one entry of the model registry,
+// compiled per limiter (the limiter is a type of the terms, so the pair loop has no branch on it):
+// riemannSPH = centred continuity + Theta^rho, conservative pressure gradient + Theta^u, no PST;
+// rhodSPH    = the same Riemann terms + PST with the ALE terms + hybrid pressure gradient.
+// Both read `riemann { limiter; lowDissipation; eta; }` (models/riemannSettings.hpp).
+#include "models/modelRegistry.hpp"
 #include "models/riemannSettings.hpp"
 #include "models/shiftingSettingsReader.hpp"
 #include "models/withViscosity.hpp"
@@ -11,64 +13,87 @@
 #include "terms/riemannFluxes.hpp"
 #include "time/diffusionStability.hpp"
 
+#include <type_traits>
+
 namespace sph {
 
 namespace {
 
-template <int D, class Limiter>
-std::unique_ptr<ModelBase<D>> compose(const std::string& name, const Dictionary& schemes,
-                                      const FluidProperties<D>& fluid, const LesSettings& les, const ModelContext& c,
-                                      const RiemannSettings& riemann)
+// compose(std::type_identity<Limiter>{}) for the limiter of the settings.
+template <int D, class Compose>
+std::unique_ptr<ModelBase<D>> forLimiter(RiemannLimiter limiter, const Compose& compose)
 {
-    const RiemannDensityDiffusion<D, Limiter> thetaRho(fluid.rho0, fluid.c0);
-    const RiemannVelocityDiffusion<D, Limiter> thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0));
-    if (name == "riemannSPH")
-        return withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, thetaRho, ConservativePressureGradient<D>{},
-                                thetaU);
-    // rhodSPH: as deltaStarSPH with the Riemann terms in place of the adaptive delta diffusion;
-    // `rhodSPH { pressureGradient hybridEnergyConsistent | hybrid; }` as deltaStarSPH's (default
-    // hybridEnergyConsistent: with the seed's form as written the still tank does not stay still).
-    bool energyConsistent = true;
-    if (schemes.found("rhodSPH")) {
-        const Dictionary& d = schemes.subDict("rhodSPH");
-        d.checkKnownKeys({"pressureGradient"});
-        if (d.found("pressureGradient"))
-            energyConsistent = d.getChoice("pressureGradient", {"hybrid", "hybridEnergyConsistent"}, "pressure gradient") ==
-                               "hybridEnergyConsistent";
+    switch (limiter) {
+    case RiemannLimiter::none: return compose(std::type_identity<NoReconstruction>{});
+    case RiemannLimiter::minmod: return compose(std::type_identity<MinmodLimiter>{});
+    case RiemannLimiter::vanLeer: return compose(std::type_identity<VanLeerLimiter>{});
+    case RiemannLimiter::vanAlbada: return compose(std::type_identity<VanAlbadaLimiter>{});
     }
-    auto model = withViscosity<D>(name, fluid, les, c, CentredContinuity<D>{}, AleContinuity<D>{}, thetaRho,
-                                  HybridPressureGradient<D>(energyConsistent), thetaU, AleMomentum<D>(fluid.rho0));
-    model->constants().shifting = readShiftingSettings(schemes);
-    return model;
+    return nullptr;
 }
+
+// Theta^rho is the diffusion c0 (rho_i / rho0) sum_j (rho_j - rho_i) |grad W| V_j (the limited
+// jump of a lattice's fastest mode is the whole jump): its fastest lattice mode decays at
+// latticeDiffusionNumber c0 / h, which RK4 at CFL 1 does not damp in 3D (docs/theory.md).
+template <int D> void setDiffusionRate(ModelBase<D>* model, const ModelInput<D>& in)
+{
+    const ModelContext& c = in.context;
+    if (model) model->constants().diffusionRate = latticeDiffusionNumber<D>(WendlandC2<D>(c.h), c.dx) * in.fluid.c0 / c.h;
+}
+
+struct RiemannSph {
+    template <int D> static std::unique_ptr<ModelBase<D>> build(const std::string& name, const ModelInput<D>& in)
+    {
+        const RiemannSettings riemann = readRiemannSettings(in.schemes);
+        const FluidProperties<D>& fluid = in.fluid;
+        auto model = forLimiter<D>(riemann.limiter, [&]<class Limiter>(std::type_identity<Limiter>) {
+            const RiemannDensityDiffusion<D, Limiter> thetaRho(fluid.rho0, fluid.c0);
+            const RiemannVelocityDiffusion<D, Limiter> thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0));
+            return withViscosity<D>(name, fluid, in.les, in.context, CentredContinuity<D>{}, thetaRho,
+                                    ConservativePressureGradient<D>{}, thetaU);
+        });
+        setDiffusionRate<D>(model.get(), in);
+        return model;
+    }
+};
+
+// `rhodSPH { pressureGradient hybridEnergyConsistent | hybrid; }` as deltaStarSPH's (default
+// hybridEnergyConsistent: with the seed's form as written the still tank does not stay still).
+struct RhodSph {
+    static bool readEnergyConsistent(const Dictionary& schemes)
+    {
+        bool energyConsistent = true;
+        if (schemes.found("rhodSPH")) {
+            const Dictionary& d = schemes.subDict("rhodSPH");
+            d.checkKnownKeys({"pressureGradient"});
+            if (d.found("pressureGradient"))
+                energyConsistent = d.getChoice("pressureGradient", {"hybrid", "hybridEnergyConsistent"},
+                                               "pressure gradient") == "hybridEnergyConsistent";
+        }
+        return energyConsistent;
+    }
+
+    template <int D> static std::unique_ptr<ModelBase<D>> build(const std::string& name, const ModelInput<D>& in)
+    {
+        const RiemannSettings riemann = readRiemannSettings(in.schemes);
+        const bool energyConsistent = readEnergyConsistent(in.schemes);
+        const FluidProperties<D>& fluid = in.fluid;
+        auto model = forLimiter<D>(riemann.limiter, [&]<class Limiter>(std::type_identity<Limiter>) {
+            const RiemannDensityDiffusion<D, Limiter> thetaRho(fluid.rho0, fluid.c0);
+            const RiemannVelocityDiffusion<D, Limiter> thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0));
+            return withViscosity<D>(name, fluid, in.les, in.context, CentredContinuity<D>{}, AleContinuity<D>{},
+                                    thetaRho, HybridPressureGradient<D>(energyConsistent), thetaU,
+                                    AleMomentum<D>(fluid.rho0));
+        });
+        model->constants().shifting = readShiftingSettings(in.schemes);
+        setDiffusionRate<D>(model.get(), in);
+        return model;
+    }
+};
 
 } // namespace
 
-template <int D>
-std::unique_ptr<ModelBase<D>> makeRiemannModel(const std::string& name, const Dictionary& schemes,
-                                               const FluidProperties<D>& fluid, const LesSettings& les,
-                                               const ModelContext& c)
-{
-    const RiemannSettings riemann = readRiemannSettings(schemes);
-    std::unique_ptr<ModelBase<D>> model;
-    switch (riemann.limiter) {
-    case RiemannLimiter::none: model = compose<D, NoReconstruction>(name, schemes, fluid, les, c, riemann); break;
-    case RiemannLimiter::minmod: model = compose<D, MinmodLimiter>(name, schemes, fluid, les, c, riemann); break;
-    case RiemannLimiter::vanLeer: model = compose<D, VanLeerLimiter>(name, schemes, fluid, les, c, riemann); break;
-    case RiemannLimiter::vanAlbada: model = compose<D, VanAlbadaLimiter>(name, schemes, fluid, les, c, riemann); break;
-    }
-    // Theta^rho is the diffusion c0 (rho_i / rho0) sum_j (rho_j - rho_i) |grad W| V_j (the limited
-    // jump of a lattice's fastest mode is the whole jump): its fastest lattice mode decays at
-    // latticeDiffusionNumber c0 / h, which RK4 at CFL 1 does not damp in 3D (docs/theory.md).
-    if (model) model->constants().diffusionRate = latticeDiffusionNumber<D>(WendlandC2<D>(c.h), c.dx) * fluid.c0 / c.h;
-    return model;
-}
-
-template std::unique_ptr<ModelBase<2>> makeRiemannModel<2>(const std::string&, const Dictionary&,
-                                                           const FluidProperties<2>&, const LesSettings&,
-                                                           const ModelContext&);
-template std::unique_ptr<ModelBase<3>> makeRiemannModel<3>(const std::string&, const Dictionary&,
-                                                           const FluidProperties<3>&, const LesSettings&,
-                                                           const ModelContext&);
+ModelEntry riemannSphModel() { return modelEntry<RiemannSph>("riemannSPH", {"riemann"}); }
+ModelEntry rhodSphModel() { return modelEntry<RhodSph>("rhodSPH", {"rhodSPH", "riemann", "shifting"}); }
 
 } // namespace sph

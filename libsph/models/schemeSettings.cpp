@@ -1,17 +1,24 @@
 // Reading the model choice of system/sphSchemes (case-format.md, "The core keys").
 #include "models/schemeSettings.hpp"
 
-namespace sph {
+#include "models/modelRegistry.hpp"
 
-const std::vector<std::string>& modelNames()
-{
-    static const std::vector<std::string> names{"standardSPH", "deltaSPH", "riemannSPH", "rhodSPH", "deltaStarSPH"};
-    return names;
-}
+#include <algorithm>
+
+namespace sph {
 
 const std::vector<std::string>& schemeSettingsKeys()
 {
-    static const std::vector<std::string> keys{"model", "hdx", "deltaSPH", "deltaStarSPH", "rhodSPH", "les", "shifting", "riemann", "wallGuard", "wallVelocity", "freeSurfaceUpdate"};
+    // model, hdx, the sub-dictionaries the models of the registry read, then the settings of
+    // every model.
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k{"model", "hdx"};
+        for (const ModelEntry& e : modelRegistry())
+            for (const std::string& key : e.keys)
+                if (std::find(k.begin(), k.end(), key) == k.end()) k.push_back(key);
+        k.insert(k.end(), {"les", "wallGuard", "wallVelocity", "freeSurfaceUpdate"});
+        return k;
+    }();
     return keys;
 }
 

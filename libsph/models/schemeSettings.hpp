@@ -1,6 +1,6 @@
-// system/sphSchemes: which of the five models runs, and h/dx. The model-specific
-// sub-dictionaries (deltaSPH, les, shifting, riemann) are read by the solver, only for the
-// chosen model.
+// system/sphSchemes: which model of the registry runs, and h/dx. The model-specific
+// sub-dictionaries (deltaSPH, shifting, riemann, ...) are read by the chosen model's entry of the
+// registry (models/modelRegistry.hpp), `les` by every model.
 #pragma once
 #include "boundary/wallVelocity.hpp"
 #include "dictionary/dictionary.hpp"
@@ -27,8 +27,8 @@ struct SchemeSettings {
     bool freeSurfaceEveryStage = false;
 };
 
-// The model names of architecture.md, Table I, in that order.
-[[nodiscard]] const std::vector<std::string>& modelNames();
+// The keys of system/sphSchemes: the core keys and the sub-dictionaries of the models of the
+// registry (models/modelRegistry.hpp), whose names are the valid words of `model`.
 [[nodiscard]] const std::vector<std::string>& schemeSettingsKeys();
 
 [[nodiscard]] SchemeSettings readSchemeSettings(const Dictionary& dict);
