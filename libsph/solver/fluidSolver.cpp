@@ -159,31 +159,15 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
         for (int s = 0; s < 4; ++s) {
             if (s > 0) evaluate(t0 + rk4::c[s] * dt, s, dt);
             if (!observers_.empty()) notifyObservers(s, t0 + rk4::c[s] * dt, rk4::b[s] * dt);
-            const double b = rk4::b[s];
-            const double a = rk4::a[s] * dt;
+            const rk4::Stage stage = rk4::stage(s, dt);
             // Particles move with u + du in the quasi-Lagrangian models (seed Eq. 1).
             const std::vector<Vec<D>>* shift = preparation_.shiftingVelocity(set_);
             for (std::size_t i = 0; i < n; ++i) {
                 if (set_.kind[i] != Kind::fluid) continue;
                 const Vec<D> drdt = shift ? Vec<D>(set_.velocity[i] + (*shift)[i]) : set_.velocity[i];
-                if (s == 0) {
-                    rAcc_[i] = b * drdt;
-                    uAcc_[i] = b * rates_.dudt[i];
-                    rhoAcc_[i] = b * rates_.drhodt[i];
-                } else {
-                    rAcc_[i] += b * drdt;
-                    uAcc_[i] += b * rates_.dudt[i];
-                    rhoAcc_[i] += b * rates_.drhodt[i];
-                }
-                if (s < 3) {
-                    set_.position[i] = r0_[i] + a * drdt;
-                    set_.velocity[i] = u0_[i] + a * rates_.dudt[i];
-                    set_.density[i] = rho0_[i] + a * rates_.drhodt[i];
-                } else {
-                    set_.position[i] = r0_[i] + dt * rAcc_[i];
-                    set_.velocity[i] = u0_[i] + dt * uAcc_[i];
-                    set_.density[i] = rho0_[i] + dt * rhoAcc_[i];
-                }
+                rk4::update(stage, r0_[i], drdt, rAcc_[i], set_.position[i]);
+                rk4::update(stage, u0_[i], rates_.dudt[i], uAcc_[i], set_.velocity[i]);
+                rk4::update(stage, rho0_[i], rates_.drhodt[i], rhoAcc_[i], set_.density[i]);
             }
         }
         time_ = lands ? targetTime : t0 + dt;

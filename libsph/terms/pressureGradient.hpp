@@ -4,9 +4,9 @@
 #pragma once
 #include "stage/energyRole.hpp"
 #include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 
 #include <tuple>
-#include "stage/stageFields.hpp"
 
 namespace sph {
 
@@ -54,22 +54,18 @@ public:
     }
 };
 
-// The non-conservative part of the hybrid gradient, <grad p>*_i - <grad p>^C_i: for inner particles
-// (L_i sum_j (p_j - p_i) gradW V_j - sum_j (p_i + p_j) gradW V_j) / rho_i, 0 elsewhere (with
-// `restoring`, HybridPressureGradient's energy-consistent form: (L_i - I) sum_j (p_j - p_i) gradW V_j
-// / rho_i). Not a term of any model: the energy part of HybridPressureGradient that breaks the
-// exact exchange.
-template <int D> class HybridPressureCorrection {
+// The pair of the hybrid gradient and of its correction: both sums of every pair, the choice
+// between them one per particle, in their finish. `restoring` selects the energy-consistent
+// form (HybridPressureGradient).
+template <int D> class HybridPressurePair {
 public:
     static constexpr Needs needs = Needs::renormalisation | Needs::hybridFlags;
-    static constexpr EnergyRole energyRole = EnergyRole::numerical;
-    static constexpr const char* energyName = "hybridPressureCorrection";
     struct Sum {
-        Vec<D> sum = Vec<D>::Zero();
-        Vec<D> difference = Vec<D>::Zero();
+        Vec<D> sum = Vec<D>::Zero();          // sum_j (p_i + p_j) grad W V_j
+        Vec<D> difference = Vec<D>::Zero();   // sum_j (p_j - p_i) grad W V_j
     };
 
-    explicit HybridPressureCorrection(bool restoring = false) : restoring_(restoring) {}
+    explicit HybridPressurePair(bool restoring) : restoring_(restoring) {}
 
     void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
     {
@@ -77,20 +73,36 @@ public:
         s.sum += (f.pressure[i] + f.pressure[g.j]) * w;
         s.difference += (f.pressure[g.j] - f.pressure[i]) * w;
     }
+
+protected:
+    bool restoring_;
+};
+
+// The non-conservative part of the hybrid gradient, <grad p>*_i - <grad p>^C_i: for inner particles
+// (L_i sum_j (p_j - p_i) gradW V_j - sum_j (p_i + p_j) gradW V_j) / rho_i, 0 elsewhere (with
+// `restoring`, HybridPressureGradient's energy-consistent form: (L_i - I) sum_j (p_j - p_i) gradW V_j
+// / rho_i). Not a term of any model: the energy part of HybridPressureGradient that breaks the
+// exact exchange.
+template <int D> class HybridPressureCorrection : public HybridPressurePair<D> {
+public:
+    using typename HybridPressurePair<D>::Sum;
+    static constexpr EnergyRole energyRole = EnergyRole::numerical;
+    static constexpr const char* energyName = "hybridPressureCorrection";
+
+    explicit HybridPressureCorrection(bool restoring = false) : HybridPressurePair<D>(restoring) {}
+
     void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
     {
         if (!f.renormalisedPressure[i]) return;
         const Vec<D> renormalised = f.renormalisation[i] * s.difference;
-        out.dudt[i] -= (restoring_ ? Vec<D>(renormalised - s.difference) : Vec<D>(renormalised - s.sum)) / f.density[i];
+        out.dudt[i] -= (this->restoring_ ? Vec<D>(renormalised - s.difference) : Vec<D>(renormalised - s.sum)) /
+                       f.density[i];
     }
-
-private:
-    bool restoring_;
 };
 
 // Hybrid <grad p>*_i (seed Eq. 3): renormalised for inner particles with Gamma_i >= 0.95,
-// conservative otherwise. Both sums are gathered (one vector add more per pair); the choice is
-// one per particle, in finish.
+// conservative otherwise. Both sums are gathered (HybridPressurePair; one vector add more per
+// pair); the choice is one per particle, in finish.
 //
 // With `restoring` (setting `deltaStarSPH { pressureGradient hybridEnergyConsistent; }`, the
 // default; docs/theory.md "delta*-SPH in a still tank") an inner particle takes
@@ -100,28 +112,18 @@ private:
 // difference form: with the seed's inner form alone the pair injects 2 sum_i V_i p_i u_i . S_i,
 // S_i = sum_j grad W V_j (non-zero where the particles are disordered, multiplied by the full
 // hydrostatic p_i). The added term removes that source and leaves (L_i - I) <grad p> only.
-template <int D> class HybridPressureGradient {
+template <int D> class HybridPressureGradient : public HybridPressurePair<D> {
 public:
-    static constexpr Needs needs = Needs::renormalisation | Needs::hybridFlags;
-    struct Sum {
-        Vec<D> sum = Vec<D>::Zero();          // sum_j (p_i + p_j) grad W V_j
-        Vec<D> difference = Vec<D>::Zero();   // sum_j (p_j - p_i) grad W V_j
-    };
+    using typename HybridPressurePair<D>::Sum;
 
-    explicit HybridPressureGradient(bool restoring = false) : restoring_(restoring) {}
+    explicit HybridPressureGradient(bool restoring = false) : HybridPressurePair<D>(restoring) {}
 
-    void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
-    {
-        const Vec<D> w = f.volume[g.j] * g.gradW;
-        s.sum += (f.pressure[i] + f.pressure[g.j]) * w;
-        s.difference += (f.pressure[g.j] - f.pressure[i]) * w;
-    }
     void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
     {
         Vec<D> gradient = s.sum;
         if (f.renormalisedPressure[i]) {
             gradient = f.renormalisation[i] * s.difference;
-            if (restoring_) gradient += s.sum - s.difference;   // 2 p_i sum_j grad W V_j
+            if (this->restoring_) gradient += s.sum - s.difference;   // 2 p_i sum_j grad W V_j
         }
         out.dudt[i] -= gradient / f.density[i];
     }
@@ -129,11 +131,8 @@ public:
     // continuity cancels, and the correction of the inner particles.
     [[nodiscard]] std::tuple<ConservativePressureGradient<D>, HybridPressureCorrection<D>> energyParts() const
     {
-        return {ConservativePressureGradient<D>{}, HybridPressureCorrection<D>(restoring_)};
+        return {ConservativePressureGradient<D>{}, HybridPressureCorrection<D>(this->restoring_)};
     }
-
-private:
-    bool restoring_;
 };
 
 } // namespace sph
