@@ -3,6 +3,8 @@
 
 namespace sph {
 
+namespace {
+
 const std::vector<std::string>& riemannLimiterNames()
 {
     static const std::vector<std::string> names{"none", "minmod", "vanLeer", "vanAlbada"};
@@ -14,6 +16,8 @@ const std::vector<std::string>& lowDissipationNames()
     static const std::vector<std::string> names{"off", "on", "compression", "expansion"};
     return names;
 }
+
+} // namespace
 
 DissipationSwitch RiemannSettings::dissipationSwitch(double c0) const
 {

@@ -28,9 +28,6 @@ struct RiemannSettings {
     [[nodiscard]] DissipationSwitch dissipationSwitch(double c0) const;
 };
 
-[[nodiscard]] const std::vector<std::string>& riemannLimiterNames();      // none minmod vanLeer vanAlbada
-[[nodiscard]] const std::vector<std::string>& lowDissipationNames();     // off on compression expansion
-
 // Reads and checks the `riemann` sub-dictionary of `schemes` (all keys optional, unknown keys
 // and words rejected with the file, line and valid choices).
 [[nodiscard]] RiemannSettings readRiemannSettings(const Dictionary& schemes);

@@ -16,7 +16,6 @@ public:
     [[nodiscard]] double displacement(double t) const;
     [[nodiscard]] double velocity(double t) const;
     [[nodiscard]] double acceleration(double t) const;
-    [[nodiscard]] double firstTime() const { return t_.front(); }
     [[nodiscard]] double lastTime() const { return t_.back(); }
 
 private:

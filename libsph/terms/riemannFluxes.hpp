@@ -23,19 +23,6 @@
 
 namespace sph {
 
-// The star state of the linearised Riemann problem with left/right impedances ZL, ZR (from the
-// two characteristic relations p* + ZL U* = pL + ZL UL, p* - ZR U* = pR - ZR UR); the terms below
-// use it with ZL = ZR = rho0 c0 and, for p*, the velocity jump scaled by beta.
-struct AcousticStarState {
-    double u = 0.0;
-    double p = 0.0;
-};
-[[nodiscard]] inline AcousticStarState acousticStarState(double uL, double uR, double pL, double pR, double zL, double zR)
-{
-    const double zSum = zL + zR;
-    return {(zL * uL + zR * uR - (pR - pL)) / zSum, (zR * pL + zL * pR - zL * zR * (uR - uL)) / zSum};
-}
-
 // Pressure (density) diffusion Theta^rho. Wall particles take part with their Adami pressure
 // and, having no gradient of their own, with the fluid particle's (as DeltaDensityDiffusion).
 // MUSCL on p = c0^2 (rho - rho0): grad p = c0^2 <grad rho>^L.

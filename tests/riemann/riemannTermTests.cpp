@@ -26,6 +26,19 @@ using sph::Vec;
 
 namespace {
 
+// The star state of the linearised Riemann problem with left/right impedances ZL, ZR (from the
+// two characteristic relations p* + ZL U* = pL + ZL UL, p* - ZR U* = pR - ZR UR); the terms of
+// terms/riemannFluxes.hpp use it with ZL = ZR = rho0 c0 and, for p*, the velocity jump scaled by beta.
+struct AcousticStarState {
+    double u = 0.0;
+    double p = 0.0;
+};
+[[nodiscard]] inline AcousticStarState acousticStarState(double uL, double uR, double pL, double pR, double zL, double zR)
+{
+    const double zSum = zL + zR;
+    return {(zL * uL + zR * uR - (pR - pL)) / zSum, (zR * pL + zL * pR - zL * zR * (uR - uL)) / zSum};
+}
+
 constexpr double rho0 = 1000.0, c0 = 20.0;
 
 // The exact solution at x = 0, t > 0 of the linear acoustic Riemann problem
@@ -70,7 +83,7 @@ TEST_CASE("acoustic star state equals the exact linear acoustic solution at the 
     for (const Pair s : {Pair{1.0e3, 2.5e3, 0.3, -0.2}, Pair{-400.0, 900.0, -0.5, 0.7}, Pair{5.0e3, 0.0, 0.0, 0.0},
                          Pair{0.0, 0.0, 1.0, -1.0}, Pair{-2.0e3, 3.0e3, 0.1, 0.4}}) {
         const double Z = rho0 * c0;
-        const sph::AcousticStarState star = sph::acousticStarState(s.uL, s.uR, s.pL, s.pR, Z, Z);
+        const AcousticStarState star = acousticStarState(s.uL, s.uR, s.pL, s.pR, Z, Z);
         const Eigen::Vector2d exact =
             exactInterfaceState(Eigen::Vector2d(s.pL, s.uL), Eigen::Vector2d(s.pR, s.uR), rho0, c0);
         INFO("pL " << s.pL << " pR " << s.pR << " uL " << s.uL << " uR " << s.uR << ": star (" << star.p << ", "
@@ -83,12 +96,12 @@ TEST_CASE("acoustic star state equals the exact linear acoustic solution at the 
 
         // Unequal impedances: the two characteristic relations hold across the two waves.
         const double zL = 0.7 * Z, zR = 2.3 * Z;
-        const sph::AcousticStarState u = sph::acousticStarState(s.uL, s.uR, s.pL, s.pR, zL, zR);
+        const AcousticStarState u = acousticStarState(s.uL, s.uR, s.pL, s.pR, zL, zR);
         CHECK(u.p + zL * u.u == Approx(s.pL + zL * s.uL).margin(1e-9 * Z));
         CHECK(u.p - zR * u.u == Approx(s.pR - zR * s.uR).margin(1e-9 * Z));
     }
     // A rigid right state (ZR -> inf) imposes its velocity.
-    const sph::AcousticStarState wall = sph::acousticStarState(0.4, 0.0, 100.0, 100.0, rho0 * c0, 1e12 * rho0 * c0);
+    const AcousticStarState wall = acousticStarState(0.4, 0.0, 100.0, 100.0, rho0 * c0, 1e12 * rho0 * c0);
     CHECK(wall.u == Approx(0.0).margin(1e-9));
     CHECK(wall.p == Approx(100.0 + rho0 * c0 * 0.4).epsilon(1e-9));
 }
@@ -132,7 +145,7 @@ TEST_CASE("centred parts + Theta^rho and Theta^u give the star-state fluxes of o
     const Vec<2> e = -rij / r;
     const double uL = set.velocity[0].dot(e), uR = set.velocity[1].dot(e);
     const double Z = rho0 * c0;
-    const sph::AcousticStarState star = sph::acousticStarState(uL, uR, set.pressure[0], set.pressure[1], Z, Z);
+    const AcousticStarState star = acousticStarState(uL, uR, set.pressure[0], set.pressure[1], Z, Z);
     const Vec<2> uStar = star.u * e + (0.5 * (set.velocity[0] + set.velocity[1]) - 0.5 * (uL + uR) * e);
     const double rhoI = set.density[0];
     const double drhodt = 2.0 * rhoI * (set.velocity[0] - uStar).dot(g.gradW) * volume[1];
