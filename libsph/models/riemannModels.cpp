@@ -32,6 +32,16 @@ std::unique_ptr<ModelBase<D>> forLimiter(RiemannLimiter limiter, const Compose& 
     return nullptr;
 }
 
+// Theta^rho and Theta^u of both models, for one limiter.
+template <int D, class Limiter> struct RiemannTerms {
+    RiemannTerms(const FluidProperties<D>& fluid, const RiemannSettings& riemann)
+        : thetaRho(fluid.rho0, fluid.c0), thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0))
+    {
+    }
+    RiemannDensityDiffusion<D, Limiter> thetaRho;
+    RiemannVelocityDiffusion<D, Limiter> thetaU;
+};
+
 // Theta^rho is the diffusion c0 (rho_i / rho0) sum_j (rho_j - rho_i) |grad W| V_j (the limited
 // jump of a lattice's fastest mode is the whole jump): its fastest lattice mode decays at
 // latticeDiffusionNumber c0 / h, which RK4 at CFL 1 does not damp in 3D (docs/theory.md).
@@ -47,10 +57,9 @@ struct RiemannSph {
         const RiemannSettings riemann = readRiemannSettings(in.schemes);
         const FluidProperties<D>& fluid = in.fluid;
         auto model = forLimiter<D>(riemann.limiter, [&]<class Limiter>(std::type_identity<Limiter>) {
-            const RiemannDensityDiffusion<D, Limiter> thetaRho(fluid.rho0, fluid.c0);
-            const RiemannVelocityDiffusion<D, Limiter> thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0));
-            return withViscosity<D>(name, fluid, in.les, in.context, CentredContinuity<D>{}, thetaRho,
-                                    ConservativePressureGradient<D>{}, thetaU);
+            const RiemannTerms<D, Limiter> theta(fluid, riemann);
+            return withViscosity<D>(name, fluid, in.les, in.context, CentredContinuity<D>{}, theta.thetaRho,
+                                    ConservativePressureGradient<D>{}, theta.thetaU);
         });
         setDiffusionRate<D>(model.get(), in);
         return model;
@@ -79,10 +88,9 @@ struct RhodSph {
         const bool energyConsistent = readEnergyConsistent(in.schemes);
         const FluidProperties<D>& fluid = in.fluid;
         auto model = forLimiter<D>(riemann.limiter, [&]<class Limiter>(std::type_identity<Limiter>) {
-            const RiemannDensityDiffusion<D, Limiter> thetaRho(fluid.rho0, fluid.c0);
-            const RiemannVelocityDiffusion<D, Limiter> thetaU(fluid.rho0, fluid.c0, riemann.dissipationSwitch(fluid.c0));
+            const RiemannTerms<D, Limiter> theta(fluid, riemann);
             return withViscosity<D>(name, fluid, in.les, in.context, CentredContinuity<D>{}, AleContinuity<D>{},
-                                    thetaRho, HybridPressureGradient<D>(energyConsistent), thetaU,
+                                    theta.thetaRho, HybridPressureGradient<D>(energyConsistent), theta.thetaU,
                                     AleMomentum<D>(fluid.rho0));
         });
         model->constants().shifting = readShiftingSettings(in.schemes);
