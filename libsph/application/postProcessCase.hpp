@@ -12,8 +12,8 @@
 #include "core/caseDescription.hpp"
 #include "core/particleSet.hpp"
 #include "kernel/wendlandC2.hpp"
-#include "models/stageFields.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/stageFields.hpp"
 
 #include <array>
 #include <vector>

@@ -1,4 +1,4 @@
-list(APPEND SPH_APP_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/runDictionaries.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runLog.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runSummary.cpp

@@ -1,4 +1,4 @@
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/timeName.cpp
   ${CMAKE_CURRENT_LIST_DIR}/timeFolders.cpp
   ${CMAKE_CURRENT_LIST_DIR}/commandLine.cpp

@@ -1,4 +1,5 @@
-list(APPEND SPH_CORE_SOURCES
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/caseDescription.cpp
   ${CMAKE_CURRENT_LIST_DIR}/error.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/lattice.cpp
 )

@@ -1,5 +1,5 @@
-# The io part of libsph (sphIo object library): HDF5 particle files, VTK .vtp/.pvd output.
-list(APPEND SPH_IO_SOURCES
+# libsph/io: HDF5 particle files, VTK .vtp/.pvd output (the only folder that sees those libraries).
+list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/atomicFile.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stagedFolder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hdf5Access.cpp
@@ -13,5 +13,5 @@ list(APPEND SPH_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/surfaceOutput.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pvdWriter.cpp
 )
-# Time-folder output (lead)
-list(APPEND SPH_IO_SOURCES ${CMAKE_CURRENT_LIST_DIR}/timeFolderWriter.cpp)
+# Time-folder output
+list(APPEND SPH_SOURCES ${CMAKE_CURRENT_LIST_DIR}/timeFolderWriter.cpp)

@@ -13,28 +13,15 @@
 // difference, so the powers sum_i (m_i p_i / rho_i^2) Theta^rho_i and sum_i m_i u_i . Theta^u_i are
 // non-positive pair by pair (the energy budget can evaluate them with these terms alone).
 #pragma once
-#include "models/energyRole.hpp"
-#include "models/needs.hpp"
-#include "models/stageFields.hpp"
+#include "stage/energyRole.hpp"
+#include "stage/needs.hpp"
+#include "stage/stageFields.hpp"
 #include "terms/slopeLimiter.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace sph {
-
-// The star state of the linearised Riemann problem with left/right impedances ZL, ZR (from the
-// two characteristic relations p* + ZL U* = pL + ZL UL, p* - ZR U* = pR - ZR UR); the terms below
-// use it with ZL = ZR = rho0 c0 and, for p*, the velocity jump scaled by beta.
-struct AcousticStarState {
-    double u = 0.0;
-    double p = 0.0;
-};
-[[nodiscard]] inline AcousticStarState acousticStarState(double uL, double uR, double pL, double pR, double zL, double zR)
-{
-    const double zSum = zL + zR;
-    return {(zL * uL + zR * uR - (pR - pL)) / zSum, (zR * pL + zL * pR - zL * zR * (uR - uL)) / zSum};
-}
 
 // Pressure (density) diffusion Theta^rho. Wall particles take part with their Adami pressure
 // and, having no gradient of their own, with the fluid particle's (as DeltaDensityDiffusion).
