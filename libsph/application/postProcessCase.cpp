@@ -4,6 +4,7 @@
 #include "boundary/wallFill.hpp"
 #include "case/overrides.hpp"
 #include "core/error.hpp"
+#include "io/particleChecks.hpp"
 #include "io/particleFile.hpp"
 #include "models/schemeSettings.hpp"
 #include "neighbour/caseCells.hpp"
@@ -21,7 +22,7 @@ namespace {
 template <int D> void checkReadable(const fs::path& file)
 {
     StateInfo info;
-    (void)io::readParticleFile<D>(file, info);
+    io::checkStoredValues<D>(io::readParticleFile<D>(file, info), file.string());
     if (!(info.dx > 0.0) || !std::isfinite(info.dx))
         throw Error(file.string() + ": attribute 'dx' is " + std::to_string(info.dx) + ", expected a positive spacing");
 }

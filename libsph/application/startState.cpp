@@ -4,6 +4,7 @@
 #include "case/timeMatch.hpp"
 #include "case/timeName.hpp"
 #include "core/error.hpp"
+#include "io/particleChecks.hpp"
 #include "io/particleFile.hpp"
 
 namespace sph {
@@ -48,6 +49,7 @@ template <int D> StartState<D> readStartState(const TimeFolder& start)
     StartState<D> s;
     const fs::path file = start.path / "particles.h5";
     s.particles = io::readParticleFile<D>(file, s.info);
+    io::checkStoredValues<D>(s.particles, start.name + "/particles.h5");
     s.description = requireCaseDescription(s.info.description, start.name + "/particles.h5");
     return s;
 }

@@ -2,6 +2,7 @@
 #include "io/atomicFile.hpp"
 
 #include "core/error.hpp"
+#include "io/durable.hpp"
 
 #include <system_error>
 
@@ -29,6 +30,7 @@ void writeAtomically(const std::filesystem::path& file,
     try {
         discard(); // a stale temporary left by a killed run
         write(tmp);
+        syncFile(tmp);   // the data is on the disk before the name points at it
     } catch (const std::filesystem::filesystem_error& e) {
         discard();
         throw Error(file.string() + ": cannot write " + tmp.string() + ": " + e.code().message());
@@ -41,6 +43,7 @@ void writeAtomically(const std::filesystem::path& file,
         discard();
         throw Error(file.string() + ": cannot rename " + tmp.string() + " over it: " + ec.message());
     }
+    syncFolder(folder);
 }
 
 } // namespace sph::io

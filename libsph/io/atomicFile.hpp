@@ -9,7 +9,8 @@ namespace sph::io {
 // "<file>.tmp", in the same folder as `file` (rename is atomic only within a file system).
 [[nodiscard]] std::filesystem::path temporaryPath(const std::filesystem::path& file);
 
-// Calls write(temporaryPath(file)), then renames the temporary over `file`. On any failure
+// Calls write(temporaryPath(file)), forces the temporary to the disk (fsync), renames it over
+// `file` and syncs the folder, so a completed call survives a power cut. On any failure
 // (an exception from `write` or a failed rename) the temporary is removed and the exception
 // propagates (filesystem errors become sph::Error naming the file); `file` is untouched.
 void writeAtomically(const std::filesystem::path& file,

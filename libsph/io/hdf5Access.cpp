@@ -220,7 +220,18 @@ void writeDataset(const File& file, const std::string& dataset, hid_t fileType, 
     }
     if (!id.valid()) {
         const Hid space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
-        id = Hid(H5Dcreate2(file.id.get(), dataset.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+        // Chunked with HDF5's Fletcher-32 checksum, so that a damaged byte of the data is a read
+        // error naming the dataset instead of a wrong number (an empty dataset stays contiguous).
+        const Hid properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        if (!empty) {
+            Shape chunk = shape;
+            const hsize_t rowBytes = H5Tget_size(fileType) * (shape.size() > 1 ? shape[1] : 1);
+            chunk[0] = std::min<hsize_t>(shape[0], std::max<hsize_t>(1, (1u << 20) / std::max<hsize_t>(1, rowBytes)));
+            if (H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+                H5Pset_fletcher32(properties.get()) < 0)
+                fail(file.name, "cannot set the checksum of dataset '" + dataset + "'");
+        }
+        id = Hid(H5Dcreate2(file.id.get(), dataset.c_str(), fileType, space.get(), H5P_DEFAULT, properties.get(),
                             H5P_DEFAULT),
                  H5Dclose);
         if (!id.valid()) fail(file.name, "cannot create dataset '" + dataset + "'");
@@ -272,14 +283,16 @@ void writeAttribute(const File& file, const std::string& attribute, const std::v
     writeArrayAttribute(file, attribute, H5T_STD_I32LE, H5T_NATIVE_INT32, values.data(), values.size());
 }
 
-// Variable-length, ASCII character set: h5py reads it as str, h5dump prints it, and C readers
-// using plain H5T_C_S1 can read it (HDF5 has no ASCII <-> UTF-8 conversion path).
+// ASCII character set: h5py reads it as bytes or str, h5dump prints it, and C readers using plain
+// H5T_C_S1 can read it (HDF5 has no ASCII <-> UTF-8 conversion path).
 void writeAttribute(const File& file, const std::string& attribute, const std::string& value)
 {
+    // Fixed length: the value lives in the attribute itself, not in a global heap that a damaged
+    // byte can send a reader into without end.
     const Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), H5T_VARIABLE);
-    const char* text = value.c_str();
-    writeScalarAttribute(file, attribute, type.get(), type.get(), &text);
+    H5Tset_size(type.get(), std::max<std::size_t>(1, value.size()));
+    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+    writeScalarAttribute(file, attribute, type.get(), type.get(), value.c_str());
 }
 
 bool hasAttribute(const File& file, const std::string& attribute)
@@ -295,12 +308,12 @@ void writeDatasetAttribute(const File& file, const std::string& dataset, const s
     const Hid object = openDataset(file, dataset);
     if (H5Aexists(object.get(), attribute.c_str()) > 0) H5Adelete(object.get(), attribute.c_str());
     const Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), H5T_VARIABLE);
+    H5Tset_size(type.get(), std::max<std::size_t>(1, value.size()));
+    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
     const Hid space(H5Screate(H5S_SCALAR), H5Sclose);
     const Hid id(H5Acreate2(object.get(), attribute.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
                  H5Aclose);
-    const char* text = value.c_str();
-    if (!id.valid() || H5Awrite(id.get(), type.get(), &text) < 0)
+    if (!id.valid() || H5Awrite(id.get(), type.get(), value.c_str()) < 0)
         fail(file.name, "cannot write attribute '" + attribute + "' of dataset '" + dataset + "'");
 }
 
@@ -355,6 +368,8 @@ std::string readStringAttribute(const File& file, const std::string& attribute)
         return value;
     }
     const std::size_t size = H5Tget_size(fileType.get());
+    if (size == 0 || size > (1u << 20))
+        fail(file.name, "attribute '" + attribute + "' is a string of " + std::to_string(size) + " bytes (damaged?)");
     H5Tset_size(memType.get(), size);
     H5Tset_strpad(memType.get(), H5T_STR_NULLPAD);
     std::string buffer(size, '\0');

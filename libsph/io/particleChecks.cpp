@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sph::io {
 
@@ -52,6 +53,33 @@ template <int D> void checkParticleSet(const ParticleSet<D>& particles, const st
     }
 }
 
+template <int D> void checkStoredValues(const ParticleSet<D>& p, const std::string& file)
+{
+    auto fail = [&](const std::string& dataset, std::size_t row, const std::string& what) {
+        throw Error(file + ": dataset '" + dataset + "' row " + std::to_string(row) + " (particle id " +
+                    std::to_string(p.id[row]) + ") " + what);
+    };
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.position[i].allFinite()) fail("position", i, "is not finite");
+        if (!p.velocity[i].allFinite()) fail("velocity", i, "is not finite");
+        if (!std::isfinite(p.pressure[i])) fail("pressure", i, "is not finite");
+        if (!(p.density[i] > 0.0) || !std::isfinite(p.density[i]))
+            fail("density", i, "is " + std::to_string(p.density[i]) + ", expected a positive density");
+        if (!(p.mass[i] > 0.0) || !std::isfinite(p.mass[i]))
+            fail("mass", i, "is " + std::to_string(p.mass[i]) + ", expected a positive mass");
+    }
+    std::vector<std::size_t> order(p.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&p](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+    for (std::size_t k = 1; k < order.size(); ++k)
+        if (p.id[order[k]] == p.id[order[k - 1]])
+            throw Error(file + ": dataset 'id' holds " + std::to_string(p.id[order[k]]) + " twice (rows " +
+                        std::to_string(std::min(order[k], order[k - 1])) + " and " +
+                        std::to_string(std::max(order[k], order[k - 1])) + ")");
+}
+
+template void checkStoredValues<2>(const ParticleSet<2>&, const std::string&);
+template void checkStoredValues<3>(const ParticleSet<3>&, const std::string&);
 template void checkParticleSet<2>(const ParticleSet<2>&, const std::string&);
 template void checkParticleSet<3>(const ParticleSet<3>&, const std::string&);
 

@@ -22,4 +22,10 @@ void checkOptionalFieldName(const std::string& name, const std::string& file);
 // Throws "<file>: field 'x' has M entries, expected N" for the first inconsistent field.
 template <int D> void checkParticleSet(const ParticleSet<D>& particles, const std::string& file);
 
+// The values no state of the toolkit holds: a non-finite position, velocity, density, pressure
+// or mass, a mass or density <= 0, one id twice. Throws "<file>: dataset 'mass' row 17 (particle
+// id 17) is -1, expected a positive mass". The solver and the utilities call it on every state they
+// read (the file readers do not: they give back whatever bits a file holds).
+template <int D> void checkStoredValues(const ParticleSet<D>& particles, const std::string& file);
+
 } // namespace sph::io

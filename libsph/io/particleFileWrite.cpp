@@ -9,6 +9,8 @@
 #include "core/error.hpp"
 #include "sph/version.hpp"
 
+#include <cstring>
+
 namespace sph::io {
 
 namespace {
@@ -26,6 +28,28 @@ void writeVectors(const hdf5::File& file, const std::string& name, const std::ve
 void writeScalars(const hdf5::File& file, const std::string& name, const std::vector<double>& v)
 {
     hdf5::writeDataset(file, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), {v.size()});
+}
+
+template <class T> bool sameBits(const std::vector<T>& a, const std::vector<T>& b)
+{
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// The file read back before it is published: a write that the disk lost without an error (the
+// raw data of a full disk) is found here, and the previous time folder stays the latest.
+template <int D>
+void verifyWritten(const std::filesystem::path& tmp, const std::string& name, const ParticleSet<D>& particles)
+{
+    StateInfo info;
+    const ParticleSet<D> back = readParticleFile<D>(tmp, info);
+    bool same = sameBits(back.position, particles.position) && sameBits(back.velocity, particles.velocity) &&
+                sameBits(back.density, particles.density) && sameBits(back.pressure, particles.pressure) &&
+                sameBits(back.mass, particles.mass) && sameBits(back.kind, particles.kind) && sameBits(back.id, particles.id);
+    for (const auto& [field, values] : particles.scalarFields)
+        same = same && back.scalarFields.count(field) && sameBits(back.scalarFields.at(field), values);
+    for (const auto& [field, values] : particles.vectorFields)
+        same = same && back.vectorFields.count(field) && sameBits(back.vectorFields.at(field), values);
+    if (!same) throw Error(name + ": the file read back differs from what was written (disk full or failing?)");
 }
 
 } // namespace
@@ -73,6 +97,7 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleSet<D>& 
         for (const auto& [field, values] : particles.vectorFields)
             writeVectors<D>(h5, field, values);
         hdf5::close(h5);
+        verifyWritten<D>(tmp, name, particles);
     });
 }
 

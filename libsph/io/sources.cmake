@@ -1,6 +1,7 @@
 # libsph/io: HDF5 particle files, VTK .vtp/.pvd output (the only folder that sees those libraries).
 list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/atomicFile.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/durable.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stagedFolder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hdf5Access.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particleChecks.cpp

@@ -2,6 +2,7 @@
 #include "io/stagedFolder.hpp"
 
 #include "core/error.hpp"
+#include "io/durable.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -86,12 +87,18 @@ fs::path beginStagedFolder(const fs::path& folder)
 
 void publishStagedFolder(const fs::path& staging, const fs::path& folder)
 {
+    // The files in the staging folder were synced as they were written (atomicFile.hpp); its
+    // entries are made durable before the rename publishes it, and the parent's after it.
+    syncFolder(staging);
+    const fs::path parent = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
     std::error_code ec;
     if (!fs::exists(folder, ec)) {
         renameFolder(staging, folder);
+        syncFolder(parent);
         return;
     }
     if (exchangeFolders(staging, folder)) {
+        syncFolder(parent);
         removeFolder(staging); // now holds the old folder
         return;
     }
@@ -101,6 +108,7 @@ void publishStagedFolder(const fs::path& staging, const fs::path& folder)
     removeFolder(retired);
     renameFolder(folder, retired);
     renameFolder(staging, folder);
+    syncFolder(parent);
     removeFolder(retired);
 }
 

@@ -157,6 +157,25 @@ Breakage breakCase(const fs::path& caseDir, const std::string& actions, const fs
             if (h5 < 0 || H5Adelete(h5, "caseFormat") < 0 || H5Fclose(h5) < 0)
                 throw std::runtime_error("oldFormat: cannot remove attribute 'caseFormat' of " + file);
             describe(file + " without its case description");
+        } else if (action == "setValue") {
+            // setValue FILE DATASET ROW VALUE: one stored number changed (a hand-edited or foreign file).
+            const std::string file = next(action), dataset = next(action);
+            const auto row = static_cast<hsize_t>(std::stoull(next(action)));
+            const double value = std::stod(next(action));
+            const hid_t h5 = H5Fopen((caseDir / file).c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+            const hid_t d = h5 < 0 ? -1 : H5Dopen2(h5, dataset.c_str(), H5P_DEFAULT);
+            const hid_t space = d < 0 ? -1 : H5Dget_space(d);
+            hsize_t dims[2] = {0, 1};
+            if (space < 0 || H5Sget_simple_extent_dims(space, dims, nullptr) < 1 || row >= dims[0])
+                throw std::runtime_error("setValue: no row " + std::to_string(row) + " in " + file + ":" + dataset);
+            std::vector<double> values(static_cast<std::size_t>(dims[0] * dims[1]));
+            if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+                throw std::runtime_error("setValue: cannot read " + file + ":" + dataset);
+            values[static_cast<std::size_t>(row * dims[1])] = value;
+            if (H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0 || H5Sclose(space) < 0 ||
+                H5Dclose(d) < 0 || H5Fclose(h5) < 0)
+                throw std::runtime_error("setValue: cannot write " + file + ":" + dataset);
+            describe(file + ": " + dataset + " row " + std::to_string(row) + " set to " + std::to_string(value));
         } else if (action == "readOnly") {
             b.readOnly = true;
             describe("case made unwritable (chmod -R a-w)");

@@ -126,15 +126,31 @@ TEST_CASE("particle file layout seen through the HDF5 C API", "[io][hdf5]")
     H5Tclose(dimensionType);
     H5Aclose(dimension);
 
+    // Strings are fixed-length and null-padded: no global heap for a damaged byte to send a
+    // reader into.
     const hid_t version = H5Aopen(h5, "version", H5P_DEFAULT);
-    const hid_t stringType = H5Tcopy(H5T_C_S1);
-    H5Tset_size(stringType, H5T_VARIABLE);
-    char* text = nullptr;
-    REQUIRE(H5Aread(version, stringType, &text) >= 0);
-    CHECK(std::string(text) == toolkitVersion);
-    H5free_memory(text);
-    H5Tclose(stringType);
+    const hid_t fileType = H5Aget_type(version);
+    CHECK(H5Tget_class(fileType) == H5T_STRING);
+    CHECK(H5Tis_variable_str(fileType) == 0);
+    std::string text(H5Tget_size(fileType), '\0');
+    REQUIRE(H5Aread(version, fileType, text.data()) >= 0);
+    CHECK(std::string(text.c_str()) == toolkitVersion);
+    H5Tclose(fileType);
     H5Aclose(version);
+
+    // Every dataset carries HDF5's Fletcher-32 checksum.
+    const hid_t position = H5Dopen2(h5, "position", H5P_DEFAULT);
+    const hid_t properties = H5Dget_create_plist(position);
+    bool fletcher = false;
+    for (int k = 0; k < H5Pget_nfilters(properties); ++k) {
+        unsigned flags = 0;
+        size_t n = 0;
+        fletcher = fletcher || H5Pget_filter2(properties, static_cast<unsigned>(k), &flags, &n, nullptr, 0, nullptr,
+                                              nullptr) == H5Z_FILTER_FLETCHER32;
+    }
+    CHECK(fletcher);
+    H5Pclose(properties);
+    H5Dclose(position);
     H5Fclose(h5);
 }
 
