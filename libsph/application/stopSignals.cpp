@@ -1,8 +1,9 @@
-// Stop requests by SIGINT / SIGTERM (stopSignals.hpp).
+// Stop requests by SIGINT / SIGTERM / SIGHUP / SIGPIPE (stopSignals.hpp).
 #include "application/stopSignals.hpp"
 
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <unistd.h>
 
 namespace sph {
@@ -15,8 +16,14 @@ volatile std::sig_atomic_t caughtSignal = 0;
 char secondSignalLine[160] = {};
 std::size_t secondSignalLength = 0;
 
+// The signals handled, in the order of StopSignals::previous_.
+constexpr int stopSignalNumbers[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+
 extern "C" void onStopSignal(int signal)
 {
+    // Once stdout's reader is gone every further write to it raises SIGPIPE again: those
+    // repeats are not a second request to stop.
+    if (signal == SIGPIPE && caughtSignal != 0) return;
     if (caughtSignal != 0) {
         // Only async-signal-safe calls here: write(2) and _exit(2).
         if (secondSignalLength > 0) {
@@ -43,14 +50,14 @@ StopSignals::StopSignals(const std::string& application)
     action.sa_handler = onStopSignal;
     sigemptyset(&action.sa_mask);
     action.sa_flags = SA_RESTART; // file writes in progress go on rather than fail with EINTR
-    sigaction(SIGINT, &action, &previousInt_);
-    sigaction(SIGTERM, &action, &previousTerm_);
+    for (std::size_t k = 0; k < std::size(stopSignalNumbers); ++k)
+        sigaction(stopSignalNumbers[k], &action, &previous_[k]);
 }
 
 StopSignals::~StopSignals()
 {
-    sigaction(SIGINT, &previousInt_, nullptr);
-    sigaction(SIGTERM, &previousTerm_, nullptr);
+    for (std::size_t k = 0; k < std::size(stopSignalNumbers); ++k)
+        sigaction(stopSignalNumbers[k], &previous_[k], nullptr);
 }
 
 int StopSignals::caught()
@@ -67,6 +74,8 @@ std::string signalName(int signal)
         return "SIGTERM";
     case SIGHUP:
         return "SIGHUP";
+    case SIGPIPE:
+        return "SIGPIPE";
     default:
         return "signal " + std::to_string(signal);
     }

@@ -1,4 +1,4 @@
-// sphFoam stopped by SIGINT or SIGTERM: it writes the current state as a time folder, says so in
+// sphFoam stopped by SIGINT, SIGTERM, SIGHUP or SIGPIPE: it writes the current state as a time folder, says so in
 // one line, exits 128 + signal, and a restart ends in the straight run's state bit for bit; a
 // second signal during that write leaves only complete folders.
 #include "caseState.hpp"
@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -101,6 +102,35 @@ TEST_CASE(
     "[faults][signal]")
 {
     checkStopBySignal(SIGTERM, "SIGTERM", "sigterm");
+}
+
+TEST_CASE(
+    "sphFoam stopped by SIGHUP (its terminal closed) writes its state, exits 129 and continues to the straight run's end state",
+    "[faults][signal]")
+{
+    checkStopBySignal(SIGHUP, "SIGHUP", "sighup");
+}
+
+TEST_CASE("sphFoam whose stdout reader is gone (sphFoam | head) stops as for SIGTERM: state written, exit 141",
+          "[faults][signal]")
+{
+    const fs::path c = setUpFaultCase("sigpipe");
+    const fs::path err = c.parent_path() / "log.stderr", status = c.parent_path() / "status";
+    // bash's PIPESTATUS gives sphFoam's own exit code, not head's.
+    const std::string pipeline = std::string(SPH_BIN_DIR) + "/sphFoam " + solverCommandLine(c, longRun) + " 2>" +
+                                 err.string() + " | head -n 3 > /dev/null; echo ${PIPESTATUS[0]} > " + status.string();
+    REQUIRE(std::system(("bash -c '" + pipeline + "'").c_str()) == 0);
+    const std::string e = readText(err);
+    INFO("stderr:\n" << e);
+    CHECK(std::stoi(readText(status)) == 128 + SIGPIPE);
+    CHECK(std::count(e.begin(), e.end(), '\n') == 1);
+    std::smatch m;
+    REQUIRE(std::regex_search(e, m, std::regex(R"(^sphFoam: stopped by SIGPIPE at time (\S+) .*the state is in time folder (\S+),)")));
+    CHECK(m[1].str() == m[2].str());
+    CHECK(latestTimeName(c) == m[2].str());
+    for (const std::string& problem : incompleteTimeFolders(c))
+        FAIL_CHECK(problem);
+    fs::remove_all(c.parent_path());
 }
 
 TEST_CASE("sphFoam given a second SIGINT while it writes leaves only complete time folders",
