@@ -50,7 +50,7 @@ void Parser::enter(int line)
 
 void Parser::missingSemicolon(const std::string& key, int valueLine, const LexToken& found) const
 {
-    std::string message = "expected ';' after the value of '" + key + "', found " + found.describe();
+    std::string message = "expected ';' after the value of '" + shortened(key) + "', found " + found.describe();
     if (found.kind != LexToken::Kind::end && found.line > 0 && found.line != valueLine)
         message += " on line " + std::to_string(found.line);
     fail(valueLine, message);
@@ -100,7 +100,7 @@ std::vector<Token> Parser::parseValue(const std::string& key, int keyLine, bool 
         const LexToken& t = peek();
         switch (t.kind) {
         case LexToken::Kind::semicolon:
-            if (values.empty()) fail(t.line, "expected a value or '{' after '" + key + "', found ';'");
+            if (values.empty()) fail(t.line, "expected a value or '{' after '" + shortened(key) + "', found ';'");
             next();
             return values;
         case LexToken::Kind::end:
@@ -109,7 +109,7 @@ std::vector<Token> Parser::parseValue(const std::string& key, int keyLine, bool 
         case LexToken::Kind::closeBrace:
         case LexToken::Kind::openBrace:
             if (values.empty())
-                fail(t.line, "expected a value or '{' after '" + key + "', found " + t.describe());
+                fail(t.line, "expected a value or '{' after '" + shortened(key) + "', found " + t.describe());
             missingSemicolon(key, lastLine, t);
         default: // a word, number, string or list; a stray ')' is reported by parseItem
             // A value continuing on a new line almost always means the ';' was forgotten:

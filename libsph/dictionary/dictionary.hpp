@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace sph {
@@ -98,6 +99,7 @@ private:
     std::string path_;
     int line_ = 0;
     std::vector<Entry> entries_;
+    std::unordered_map<std::string, std::size_t> index_;   // key -> position in entries_
     std::map<std::string, std::string> origins_;  // key -> origin of entries set by set()
 };
 

@@ -27,9 +27,8 @@ Dictionary::Dictionary(std::string file, std::string path, int line)
 
 const Entry* Dictionary::findEntry(const std::string& key) const
 {
-    const auto it =
-        std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
-    return it == entries_.end() ? nullptr : &*it;
+    const auto it = index_.find(key);
+    return it == index_.end() ? nullptr : &entries_[it->second];
 }
 
 Entry* Dictionary::findEntry(const std::string& key)
@@ -97,7 +96,7 @@ void Dictionary::checkKnownKeys(const std::vector<std::string>& known) const
 {
     for (const Entry& e : entries_) {
         if (isHeader(e) || contains(known, e.key)) continue;
-        std::string message = "unknown key '" + qualified(e.key) + "' in " + fileLine(sourceOf(e), e.line);
+        std::string message = "unknown key '" + shortened(qualified(e.key)) + "' in " + fileLine(sourceOf(e), e.line);
         const std::string nearest = nearestKey(e.key, known);
         if (!nearest.empty()) message += "; did you mean '" + qualified(nearest) + "'?";
         throw Error(message);
@@ -121,7 +120,7 @@ std::string Dictionary::getChoice(const std::string& key, const std::vector<std:
     if (contains(valid, word.text)) return word.text;
 
     std::string message =
-        "unknown " + what + " '" + word.text + "' in " + fileLine(sourceOf(e), word.line) + "; ";
+        "unknown " + what + " '" + shortened(word.text) + "' in " + fileLine(sourceOf(e), word.line) + "; ";
     const std::string nearest = nearestKey(word.text, valid);
     if (!nearest.empty()) message += "did you mean '" + nearest + "'? ";
     throw Error(message + "valid " + what + "s are: " + validList);
@@ -130,20 +129,23 @@ std::string Dictionary::getChoice(const std::string& key, const std::vector<std:
 void Dictionary::add(Entry e)
 {
     if (const Entry* old = findEntry(e.key)) {
-        std::string message = "duplicate key '" + e.key + "'";
+        std::string message = "duplicate key '" + shortened(e.key) + "'";
         if (old->line > 0) message += ", already defined at line " + std::to_string(old->line);
         fail(e.line, message);
     }
+    index_.emplace(e.key, entries_.size());
     entries_.push_back(std::move(e));
 }
 
 void Dictionary::replace(Entry e, const std::string& origin)
 {
     origins_[e.key] = origin;
-    if (Entry* old = findEntry(e.key))
+    if (Entry* old = findEntry(e.key)) {
         *old = std::move(e); // keeps the entry's position
-    else
+    } else {
+        index_.emplace(e.key, entries_.size());
         entries_.push_back(std::move(e));
+    }
 }
 
 void Dictionary::fail(int line, const std::string& message) const

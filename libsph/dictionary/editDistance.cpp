@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <climits>
+#include <cstdlib>
 
 namespace sph {
 
@@ -45,7 +46,12 @@ std::string nearestKey(const std::string& key, const std::vector<std::string>& c
     const std::string lowerKey = lowerCase(key);
     int best = INT_MAX;
     std::string nearest;
+    const int length = int(key.size());
+    const int allowed = std::max(1, length / 3);
     for (const std::string& candidate : candidates) {
+        // The distance is at least the difference in length: no table for hopeless candidates
+        // (a 50 MB word against `endTime`).
+        if (std::abs(length - int(candidate.size())) > allowed) continue;
         const int d =
             std::min(editDistance(key, candidate), editDistance(lowerKey, lowerCase(candidate)) + 1);
         if (d < best) {
@@ -55,8 +61,7 @@ std::string nearestKey(const std::string& key, const std::vector<std::string>& c
     }
     // Close means at most one edit per three characters (at least one), and never a rewrite
     // of the whole word: `endTme` -> `endTime`, `nu` -> `mu`, but `x` suggests nothing.
-    const int length = int(key.size());
-    const bool close = best <= std::max(1, length / 3) && best < length;
+    const bool close = best <= allowed && best < length;
     return close ? nearest : "";
 }
 

@@ -7,11 +7,11 @@ std::string Token::describe() const
 {
     switch (type) {
     case Type::word:
-        return "word '" + text + "'";
+        return "word '" + shortened(text) + "'";
     case Type::number:
-        return "number " + text;
+        return "number " + shortened(text);
     case Type::string:
-        return "string \"" + text + "\"";
+        return "string \"" + shortened(text) + "\"";
     case Type::list:
         return items.empty() ? "empty list" : "list of " + std::to_string(items.size());
     }
@@ -46,7 +46,7 @@ std::string describeValue(const std::vector<Token>& tokens)
     if (tokens.size() == 1) return tokens.front().describe();
     std::string out = std::to_string(tokens.size()) + " values (";
     for (std::size_t i = 0; i < tokens.size(); ++i)
-        out += (i ? " " : "") + renderToken(tokens[i]);
+        out += (i ? " " : "") + shortened(renderToken(tokens[i]));
     return out + ")";
 }
 
@@ -58,6 +58,13 @@ std::string fileLine(const std::string& file, int line)
 std::string openedAt(int line)
 {
     return line > 0 ? " opened at line " + std::to_string(line) : "";
+}
+
+std::string shortened(const std::string& text)
+{
+    constexpr std::size_t longest = 80;
+    if (text.size() <= longest) return text;
+    return text.substr(0, longest) + "... (" + std::to_string(text.size()) + " characters)";
 }
 
 std::string parenthesised(const std::vector<std::string>& words)

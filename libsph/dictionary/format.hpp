@@ -16,6 +16,9 @@ namespace sph {
 [[nodiscard]] std::string fileLine(const std::string& file, int line);
 // " opened at line 3", or "" when the line is 0 (command-line values).
 [[nodiscard]] std::string openedAt(int line);
+// The text itself when short; else its first 80 characters, "..." and its length, so that an
+// error line never echoes a huge token whole: "aaaa...aaa... (52428800 characters)".
+[[nodiscard]] std::string shortened(const std::string& text);
 // "(a b c)".
 [[nodiscard]] std::string parenthesised(const std::vector<std::string>& words);
 

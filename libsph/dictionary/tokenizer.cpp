@@ -164,11 +164,11 @@ std::string LexToken::describe() const
 {
     switch (kind) {
     case Kind::word:
-        return "word '" + text + "'";
+        return "word '" + shortened(text) + "'";
     case Kind::number:
-        return "number " + text;
+        return "number " + shortened(text);
     case Kind::string:
-        return "string \"" + text + "\"";
+        return "string \"" + shortened(text) + "\"";
     case Kind::end:
         return text;
     default:

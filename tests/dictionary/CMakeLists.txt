@@ -1,6 +1,6 @@
 # Dictionary parser, typed lookup, error messages and -set overrides.
 sph_test(dictionaryTests
-  SOURCES parserTests.cpp lookupTests.cpp errorTests.cpp overrideTests.cpp
+  SOURCES parserTests.cpp lookupTests.cpp errorTests.cpp overrideTests.cpp scaleTests.cpp
   LIBS sphNumerics
   LABELS unit)
 
