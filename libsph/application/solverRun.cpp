@@ -19,7 +19,10 @@
 #include "io/timeFolderWriter.hpp"
 #include "models/modelRegistry.hpp"
 #include "time/diffusionStability.hpp"
+#include "time/timeStep.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -82,6 +85,56 @@ private:
     std::optional<DatFile> file_;
 };
 
+// What to look at when `limit` sets a step too short to advance time.
+std::string stepLimitHint(const std::string& limit)
+{
+    if (limit == "acoustic") return "check cfl (system/controlDict), c0 (constant/physicalProperties) and dx";
+    if (limit == "viscous") return "check nu (constant/physicalProperties) and les Cs (system/sphSchemes)";
+    if (limit == "body force") return "check g (constant/physicalProperties) and the tank motion";
+    return "check the model's diffusion coefficients (system/sphSchemes)";
+}
+
+// Stops the run (an Error, the folders written so far kept) when the stable step of the step
+// from t0 cannot advance time: below the round-off of t0, or below shortestStepFraction of endTime.
+void checkStepAdvances(const LimitedTimeStep& stable, double t0, double endTime)
+{
+    const bool roundOff = t0 + stable.dt == t0;
+    if (!roundOff && stable.dt >= shortestStepFraction * endTime) return;
+    char text[320];
+    std::snprintf(text, sizeof text, "the time step cannot advance time: at time %s the %s limit sets dt = %g s, %s",
+                  timeName(t0).c_str(), stable.limit, stable.dt,
+                  roundOff ? "below the round-off of t (t + dt == t)"
+                           : "below 1e-12 x endTime (the run would need more than 1e12 steps)");
+    throw Error(std::string(text) + "; " + stepLimitHint(stable.limit) + " (docs/robustness.md)");
+}
+
+// The weakly-compressible model holds while the flow's Mach number stays below 0.1: one warning
+// line on stdout the first time the largest fluid speed (at the start or in the run) exceeds 0.1 c0.
+class MachWarning {
+public:
+    explicit MachWarning(double c0) : c0_(c0) {}
+    template <int D> void check(const FluidSolver<D>& solver)
+    {
+        if (warned_) return;
+        const ParticleSet<D>& p = solver.particles();
+        double uMax = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.kind[i] == Kind::fluid) uMax = std::max(uMax, p.velocity[i].norm());
+        if (!(uMax > machLimit * c0_)) return;
+        warned_ = true;
+        std::cout << "sphFoam: warning: at time " << timeName(solver.time()) << " the largest fluid speed " << uMax
+                  << " m/s is above 0.1 c0 = " << machLimit * c0_ << " m/s (Mach " << uMax / c0_
+                  << "): the density errors exceed 1 %; raise c0 in constant/physicalProperties to at least "
+                  << uMax / machLimit << " m/s\n"
+                  << std::flush;
+    }
+
+private:
+    static constexpr double machLimit = 0.1;
+    double c0_;
+    bool warned_ = false;
+};
+
 template <int D>
 int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionaries& dicts, const TimeFolder& start)
 {
@@ -101,6 +154,8 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     for (auto& fo : functions)
         if (StageObserver<D>* o = fo->stageObserver()) solver.addStageObserver(o);
     printStartLines(solver, setup, schemes, control, state.description, start, info.step);
+    MachWarning mach(setup.fluid.c0);
+    mach.check(solver);
 
     TankLog tankLog(caseDir, motion, info.time, tank != nullptr);
     tankLog.write(solver);
@@ -158,7 +213,10 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     const StopSignals stopSignals("sphFoam");
     try {
         while (!schedule.finished(solver.time()) && StopSignals::caught() == 0) {
+            const double t0 = solver.time();
             const double dt = solver.advance(target);
+            checkStepAdvances(solver.stableStep(), t0, control.endTime);
+            mach.check(solver);
             solver.refreshDerivedFields();
             tankLog.write(solver);
             for (auto& fo : functions) fo->execute(solver.view());

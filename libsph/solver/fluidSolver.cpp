@@ -141,7 +141,8 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     const TimeStepLimits limits{setup_.cfl, setup_.h, setup_.fluid.c0,
                                 std::max(setup_.fluid.nu + preparation_.maxEddyViscosity(), preparation_.maxDiffusivity()),
                                 model_->constants().diffusionRate};
-    const double stable = stableTimeStep(limits, uMax, aMax);
+    stableStep_ = limitedTimeStep(limits, uMax, aMax);
+    const double stable = stableStep_.dt;
     const double rest = targetTime - t0;
     const bool lands = rest <= stable * (1.0 + 1e-12);
     const double dt = lands ? rest : stable;

@@ -57,6 +57,9 @@ public:
     // (so that write times are hit exactly). Returns the step taken.
     // Throws SolverFailure (state restored) naming particle id, field, position and time.
     double advance(double targetTime);
+    // The stable step of the latest advance() and the limit that set it (before landing on the
+    // target time).
+    [[nodiscard]] const LimitedTimeStep& stableStep() const { return stableStep_; }
 
 
     [[nodiscard]] double time() const { return time_; }
@@ -107,6 +110,7 @@ private:
     double time_;
     std::int64_t step_;
     double lastDt_ = 0.0;
+    LimitedTimeStep stableStep_;
     std::size_t fluidCount_ = 0;
 
     // Stage storage (index = local particle index).

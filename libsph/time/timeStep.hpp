@@ -4,7 +4,6 @@
 #pragma once
 #include "time/rungeKutta4.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,13 +26,34 @@ inline constexpr double diffusionSafety = 0.9;
     return rate > 0.0 ? diffusionSafety * rk4::realStabilityLimit / rate : std::numeric_limits<double>::infinity();
 }
 
-[[nodiscard]] inline double stableTimeStep(const TimeStepLimits& l, double uMax, double aMax)
+// The stable step and the limit that set it (the shortest of the four).
+struct LimitedTimeStep {
+    double dt = std::numeric_limits<double>::infinity();
+    const char* limit = "acoustic";   // "acoustic", "viscous", "body force", "diffusion"
+};
+
+[[nodiscard]] inline LimitedTimeStep limitedTimeStep(const TimeStepLimits& l, double uMax, double aMax)
 {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    const double acoustic = l.cfl * l.h / (l.c0 + uMax);
-    const double viscous = l.nu > 0.0 ? 0.125 * l.h * l.h / l.nu : inf;
-    const double force = aMax > 0.0 ? 0.25 * std::sqrt(l.h / aMax) : inf;
-    return std::min({acoustic, viscous, force, diffusionTimeStep(l.diffusionRate)});
+    const LimitedTimeStep candidates[] = {
+        {l.cfl * l.h / (l.c0 + uMax), "acoustic"},
+        {l.nu > 0.0 ? 0.125 * l.h * l.h / l.nu : inf, "viscous"},
+        {aMax > 0.0 ? 0.25 * std::sqrt(l.h / aMax) : inf, "body force"},
+        {diffusionTimeStep(l.diffusionRate), "diffusion"},
+    };
+    LimitedTimeStep best = candidates[0];
+    for (const LimitedTimeStep& c : candidates)
+        if (c.dt < best.dt) best = c;
+    return best;
 }
+
+[[nodiscard]] inline double stableTimeStep(const TimeStepLimits& l, double uMax, double aMax)
+{
+    return limitedTimeStep(l, uMax, aMax).dt;
+}
+
+// The shortest stable step a run accepts, as a fraction of endTime (docs/robustness.md): a
+// shorter one would need more than 1e12 steps.
+inline constexpr double shortestStepFraction = 1e-12;
 
 } // namespace sph

@@ -217,6 +217,30 @@ TEST_CASE("sphFoam: a blow-up stops with one error line and writes the last good
         CHECK(std::isfinite(p.pressure[i]));
     }
     CHECK_FALSE(fs::exists(c / "1"));
+    // The fall is far beyond Mach 0.1 of c0 = 0.5 m/s: one warning line, at a time past the start.
+    const auto warning = r.out.find("sphFoam: warning: at time ");
+    REQUIRE(warning != std::string::npos);
+    CHECK(r.out.find("sphFoam: warning:", warning + 1) == std::string::npos);
+    CHECK(r.out.compare(warning, 28, "sphFoam: warning: at time 0 ") != 0);
+    CHECK(std::regex_search(r.out, std::regex(R"(is above 0\.1 c0 = 0\.05 m/s \(Mach [0-9.]+\))")));
+    fs::remove_all(c.parent_path());
+}
+
+TEST_CASE("sphFoam warns once when the initial velocity is above 0.1 c0", "[sphFoam][mach]")
+{
+    const fs::path c = copyTutorial("hydrostatic2D", "machWarning");
+    const std::string q = "-case " + c.string();
+    REQUIRE(runTool("caseSetup", q + " -set dx=0.1 -set 'regions.water.velocity=(4 0)'").exitCode == 0);
+    const auto r = runSplit("sphFoam", q + " -set endTime=0.01 -set writeInterval=0.01", c.parent_path());
+    INFO("stdout:\n" << r.out << "stderr:\n" << r.err);
+    CHECK(r.exitCode == 0);
+    CHECK(r.err.empty());
+    const std::string line = "sphFoam: warning: at time 0 the largest fluid speed 4 m/s is above 0.1 c0 = 3.13 m/s "
+                             "(Mach 0.127796): the density errors exceed 1 %; raise c0 in "
+                             "constant/physicalProperties to at least 40 m/s\n";
+    const auto at = r.out.find(line);
+    CHECK(at != std::string::npos);
+    CHECK(r.out.find("warning", at + line.size()) == std::string::npos);
     fs::remove_all(c.parent_path());
 }
 

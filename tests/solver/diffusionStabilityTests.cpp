@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace {
 
@@ -63,6 +64,21 @@ TEST_CASE("time step: the diffusion limit 0.9 * 2.785 / rate, the shortest limit
     CHECK(sph::stableTimeStep(with, 0.0, 0.0) < 0.81 * 0.01 / 50.0);
     const sph::TimeStepLimits small{0.5, 0.01, 50.0, 0.0, rate};   // a small CFL number rules
     CHECK(sph::stableTimeStep(small, 0.0, 0.0) == Approx(0.5 * 0.01 / 50.0));
+}
+
+TEST_CASE("limitedTimeStep names the limit that sets the step", "[solver][timeStep]")
+{
+    using sph::limitedTimeStep;
+    const sph::TimeStepLimits acoustic{1.0, 0.01, 50.0, 0.0, 0.0};
+    CHECK(std::string(limitedTimeStep(acoustic, 0.0, 0.0).limit) == "acoustic");
+    CHECK(limitedTimeStep(acoustic, 0.0, 0.0).dt == Approx(0.01 / 50.0));
+    const sph::TimeStepLimits viscous{1.0, 0.01, 50.0, 1e3, 0.0};   // an eddy viscosity gone wild
+    CHECK(std::string(limitedTimeStep(viscous, 0.0, 0.0).limit) == "viscous");
+    CHECK(limitedTimeStep(viscous, 0.0, 0.0).dt == Approx(0.125 * 1e-4 / 1e3));
+    CHECK(std::string(limitedTimeStep(acoustic, 0.0, 1e12).limit) == "body force");
+    CHECK(std::string(limitedTimeStep(sph::TimeStepLimits{1.0, 0.01, 50.0, 0.0, 1e9}, 0.0, 0.0).limit) ==
+          "diffusion");
+    CHECK(sph::stableTimeStep(viscous, 0.0, 0.0) == limitedTimeStep(viscous, 0.0, 0.0).dt);
 }
 
 TEST_CASE("lattice diffusion number: the largest eigenvalue of the diffusion operator on periodic lattices",
