@@ -3,6 +3,7 @@
 
 #include "boundary/wallFill.hpp"
 #include "case/overrides.hpp"
+#include "case/timeFolders.hpp"
 #include "core/error.hpp"
 #include "io/particleFile.hpp"
 #include "models/schemeSettings.hpp"
@@ -42,10 +43,12 @@ PostProcessCase openPostProcessCase(const CommandLine& cl)
 
     std::optional<CaseDescription> first;
     std::string firstName;
+    std::vector<double> storedTimes;   // checked after the geometry: a foreign file is named as such
     for (const TimeFolder& t : pc.times) {
         const fs::path file = t.path / "particles.h5";
         if (!fs::exists(file)) throw Error(file.string() + ": no such file (time folder " + t.name + " has no particles.h5)");
         const io::ParticleFileHeader header = io::readParticleFileHeader(file);
+        storedTimes.push_back(header.time);
         const CaseDescription& d = requireCaseDescription(header.description, file.string());
         if (!first) {
             first = d;
@@ -64,6 +67,7 @@ PostProcessCase openPostProcessCase(const CommandLine& cl)
             if (const std::string diff = geometryDifference(*first, *zero.description); !diff.empty())
                 throw Error(firstName + ": not a state of the case set up in 0/particles.h5 (" + diff + ")");
     }
+    for (std::size_t k = 0; k < pc.times.size(); ++k) checkStoredTime(pc.times[k], storedTimes[k]);
     if (first) {
         pc.description = *first;
         pc.dimension = first->dimension;

@@ -263,9 +263,10 @@ int runSolver(const CommandLine& cl)
     const CaseLock lock(caseDir.root(), "sphFoam");
     for (const std::string& line : io::recoverStagedFolders(caseDir.root())) std::cout << "sphFoam: " << line << '\n';
     // A run killed between publishing a folder and rewriting the .pvd left it one time short.
-    if (!cl.noVTK() && fs::exists(caseDir.pvdFile())) io::refreshPvd(caseDir);
     const TimeFolder start = startFolder(caseDir, control);
-    return startDimension(caseDir, start) == 2 ? run<2>(cl, caseDir, dicts, start) : run<3>(cl, caseDir, dicts, start);
+    const int dimension = startDimension(caseDir, start);   // refuses a start folder that is not what it says
+    if (!cl.noVTK() && fs::exists(caseDir.pvdFile())) io::refreshPvd(caseDir);
+    return dimension == 2 ? run<2>(cl, caseDir, dicts, start) : run<3>(cl, caseDir, dicts, start);
 }
 
 } // namespace sph

@@ -40,6 +40,7 @@ int startDimension(const CaseDirectory& caseDir, const TimeFolder& start)
             throw Error(start.name + "/particles.h5 is not a state of the case set up in 0/particles.h5 (" + d +
                         "); remove the folder, or rerun caseSetup");
     }
+    checkStoredTime(start, header.time);
     return header.dimension;
 }
 

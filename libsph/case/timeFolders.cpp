@@ -24,8 +24,21 @@ std::vector<TimeFolder> listTimeFolders(const fs::path& caseDir)
     }
     if (ec) throw Error("cannot read case directory '" + caseDir.string() + "': " + ec.message());
     std::sort(folders.begin(), folders.end(),
-              [](const TimeFolder& a, const TimeFolder& b) { return a.time < b.time; });
+              [](const TimeFolder& a, const TimeFolder& b) { return a.time < b.time || (a.time == b.time && a.name < b.name); });
+    for (std::size_t k = 1; k < folders.size(); ++k)
+        if (sameTime(folders[k - 1].time, folders[k].time))
+            throw Error("time folders '" + folders[k - 1].name + "' and '" + folders[k].name + "' of case '" +
+                        caseDir.string() + "' stand for one time (" + timeName(folders[k].time) +
+                        "); remove one of them");
     return folders;
+}
+
+void checkStoredTime(const TimeFolder& folder, double storedTime)
+{
+    if (sameTime(folder.time, storedTime)) return;
+    const std::string stored = timeName(storedTime);
+    throw Error("time folder '" + folder.path.string() + "' stores the state at time " + stored +
+                ", not the time its name says; rename it to '" + stored + "' (or remove it)");
 }
 
 namespace {

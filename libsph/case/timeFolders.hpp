@@ -13,8 +13,13 @@ struct TimeFolder {
     std::filesystem::path path;
 };
 
-// Every sub-folder of caseDir whose name is a number, sorted by time.
+// Every sub-folder of caseDir whose name is a number, sorted by time. Two folders for one time
+// (sameTime: `0.020` and `2e-2`) are an error naming both.
 [[nodiscard]] std::vector<TimeFolder> listTimeFolders(const std::filesystem::path& caseDir);
+
+// Throws sph::Error naming the folder, the time it stores and the fix unless `storedTime` (the
+// `time` attribute of its particles.h5) is the time its name says.
+void checkStoredTime(const TimeFolder& folder, double storedTime);
 
 // A parsed `-time` argument: comma-separated items, each a time or a closed/open range.
 class TimeSelection {

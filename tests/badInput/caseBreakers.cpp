@@ -140,6 +140,10 @@ Breakage breakCase(const fs::path& caseDir, const std::string& actions, const fs
             const std::string path = next(action);
             if (fs::remove_all(caseDir / path) == 0) throw std::runtime_error("remove: no " + path);
             describe(path + " deleted");
+        } else if (action == "copy") {
+            const std::string from = next(action), to = next(action);
+            fs::copy(caseDir / from, caseDir / to, fs::copy_options::recursive);
+            describe(from + " copied to " + to);
         } else if (action == "truncate") {
             const std::string file = next(action);
             const auto size = fs::file_size(caseDir / file);

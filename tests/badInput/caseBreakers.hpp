@@ -2,6 +2,7 @@
 //   replace FILE 'from' 'to'   the first 'from' in FILE (relative to the case) becomes 'to'
 //   write FILE 'text'          FILE holds exactly 'text' (created if absent)
 //   remove PATH                the file or folder is deleted
+//   copy FROM TO               the file or folder FROM is copied (recursively) to TO
 //   truncate FILE              FILE is cut to half its size
 //   foreign3D FILE             FILE is replaced by the particles.h5 of a 3D case (tank3D)
 //   readOnly                   the whole case is made unwritable (chmod -R a-w); as root the
