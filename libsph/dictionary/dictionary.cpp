@@ -5,6 +5,7 @@
 #include "dictionary/format.hpp"
 #include "dictionary/parser.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -29,6 +30,19 @@ Token::Type valueType(LexToken::Kind kind)
     default:
         return Token::Type::word;
     }
+}
+
+// OpenFOAM's directives (#include, #includeEtc, #calc, ...) and $macro substitution: words
+// that start with '#' or '$'. "" for any other word.
+std::string unsupported(const LexToken& t)
+{
+    if (t.kind != LexToken::Kind::word || t.text.empty()) return "";
+    if (t.text.front() == '#')
+        return "the OpenFOAM directive '" + shortened(t.text) +
+               "' is not supported; write the entries it would bring into this file itself";
+    if (t.text.front() == '$')
+        return "the OpenFOAM macro '" + shortened(t.text) + "' is not supported; write the value itself";
+    return "";
 }
 
 } // namespace
@@ -76,6 +90,7 @@ void Parser::parseEntries(Dictionary& dict, bool braced, int openLine)
             continue;
         }
         if (t.kind != LexToken::Kind::word) fail(t.line, "expected a key (a word), found " + t.describe());
+        if (const std::string why = unsupported(t); !why.empty()) fail(t.line, why);
 
         const LexToken key = next();
         const LexToken& after = peek();
@@ -125,6 +140,7 @@ Token Parser::parseItem(int& endLine)
     const LexToken& t = next();
     endLine = t.line;
     if (t.kind == LexToken::Kind::closeParen) fail(t.line, "unexpected ')' (no '(' is open)");
+    if (const std::string why = unsupported(t); !why.empty()) fail(t.line, why);
     if (t.kind != LexToken::Kind::openParen) return Token{valueType(t.kind), t.text, {}, t.line};
 
     Token list{Token::Type::list, "", {}, t.line};
@@ -176,6 +192,9 @@ Dictionary parseDictionary(const std::string& text, const std::string& file)
 Dictionary readDictionary(const std::string& path, const std::string& displayName)
 {
     const std::string name = displayName.empty() ? path : displayName;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error(located(name, 0, "'" + path + "' is a directory, not a dictionary file"));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(located(name, 0, "cannot open the file '" + path + "'"));
     std::ostringstream text;

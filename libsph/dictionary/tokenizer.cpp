@@ -29,6 +29,8 @@ class Lexer {
     std::vector<LexToken> run()
     {
         std::vector<LexToken> tokens;
+        // A UTF-8 byte-order mark, which some editors write at the start of a file, is skipped.
+        if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = lineStart_ = 3;
         while (true) {
             skipSpaceAndComments();
             if (pos_ >= text_.size()) break;
@@ -62,7 +64,7 @@ class Lexer {
             const char c = text_[pos_];
             if (c == '\n') {
                 ++line_;
-                ++pos_;
+                lineStart_ = ++pos_;
             } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
                 ++pos_;
             } else if (at('/', '/')) {
@@ -85,7 +87,10 @@ class Lexer {
                 fail(lastLine(), "unexpected " +
                                      std::string(withLines_ ? "end of file" : "end of the value") +
                                      ": comment '/*'" + openedAt(open) + " is not closed (missing '*/')");
-            if (text_[pos_] == '\n') ++line_;
+            if (text_[pos_] == '\n') {
+                ++line_;
+                lineStart_ = pos_ + 1;
+            }
             ++pos_;
         }
         pos_ += 2;
@@ -142,11 +147,24 @@ class Lexer {
         return token;
     }
 
+    // A non-breaking space (U+00A0, UTF-8 C2 A0) looks like a space but would be part of a word.
+    void refuseNonBreakingSpace() const
+    {
+        if (!at('\xC2', '\xA0')) return;
+        std::string where = "non-breaking space (U+00A0)";
+        if (withLines_) where += " at column " + std::to_string(pos_ - lineStart_ + 1);
+        fail(line(), where + "; replace it by an ordinary space");
+    }
+
     LexToken readWord()
     {
         LexToken token{LexToken::Kind::word, "", line()};
-        while (pos_ < text_.size() && isWordChar(text_[pos_]) && !at('/', '/') && !at('/', '*'))
-            token.text += text_[pos_++];
+        const std::size_t start = pos_;
+        while (pos_ < text_.size() && isWordChar(text_[pos_]) && !at('/', '/') && !at('/', '*')) {
+            refuseNonBreakingSpace();
+            ++pos_;
+        }
+        token.text.assign(text_, start, pos_ - start);
         if (isNumber(token.text)) token.kind = LexToken::Kind::number;
         return token;
     }
@@ -155,6 +173,7 @@ class Lexer {
     const std::string& file_;
     bool withLines_;
     std::size_t pos_ = 0;
+    std::size_t lineStart_ = 0;   // where line_ starts in text_
     int line_ = 1;
 };
 

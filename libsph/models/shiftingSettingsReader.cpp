@@ -1,5 +1,7 @@
 #include "models/shiftingSettingsReader.hpp"
 
+#include <string>
+
 namespace sph {
 
 ShiftingSettings readShiftingSettings(const Dictionary& schemes)
@@ -12,7 +14,12 @@ ShiftingSettings readShiftingSettings(const Dictionary& schemes)
         shifting.n = d.getOrDefault<double>("n", shifting.n);
         shifting.lengthOverH = d.getOrDefault<double>("lengthOverH", shifting.lengthOverH);
         shifting.Uref = d.getOrDefault<double>("Uref", shifting.Uref);
-        if (shifting.Uref < 0.0) d.fail(d.entry("Uref").line, "'Uref' must be non-negative");
+        for (const char* key : {"R", "Uref"})
+            if (d.found(key) && d.get<double>(key) < 0.0)
+                d.fail(d.entry(key).line, "'" + std::string(key) + "' must be non-negative");
+        for (const char* key : {"n", "lengthOverH"})
+            if (d.found(key) && !(d.get<double>(key) > 0.0))
+                d.fail(d.entry(key).line, "'" + std::string(key) + "' must be positive");
     }
     return shifting;
 }

@@ -5,9 +5,13 @@
 #include "core/lattice.hpp"
 #include "setup/initialFields.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 
 namespace sph {
 
@@ -80,6 +84,13 @@ ParticleSet<D> buildInitialState(const SetupSettings<D>& setup, const FluidPrope
             // on a uniform lattice carries a spurious force 2 p grad(n V) and settles about 3 % too
             // high in pressure at the bottom).
             const double rho = fluid.density(p);
+            if (!(rho > 0.0) || !std::isfinite(rho)) {
+                std::ostringstream what;
+                what << "region '" << setup.regions[k].name << "': the initial pressure " << p << " Pa at ("
+                     << r.transpose() << ") gives the density " << rho
+                     << " kg/m^3 and so a mass that is not positive; raise the pressure";
+                throw Error(located(setup.file, setup.regions[k].line, what.str()));
+            }
             set.add(r, u, rho, p, rho * cellVolume, Kind::fluid);
             ++summary.regionCounts[k].second;
             return;   // the first region that contains a node owns it

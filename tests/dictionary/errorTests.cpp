@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <limits>
 
 using sph::Dictionary;
@@ -240,4 +241,44 @@ TEST_CASE("errors are sph::Error", "[dictionary][errors]")
 {
     CHECK_THROWS_AS(parse("a {"), sph::Error);
     CHECK_THROWS_AS(parse("a 1;").get<double>("b"), sph::Error);
+}
+
+TEST_CASE("what OpenFOAM users' editors and habits put in a dictionary gets its own message",
+          "[dictionary][errors]")
+{
+    // A UTF-8 byte-order mark at the start is skipped: the first key is 'endTime', not '\xEF\xBB\xBFendTime'.
+    const Dictionary bom = parse("\xEF\xBB\xBF" "endTime 1;\nwriteInterval 0.1;\n");
+    CHECK(bom.get<double>("endTime") == 1.0);
+    CHECK_NOTHROW(bom.checkKnownKeys({"endTime", "writeInterval"}));
+    // A non-breaking space (U+00A0) between a key and its value, or inside a value.
+    REQUIRE_THROWS_WITH(parse("a 1;\nendTime\xC2\xA0" "1;\n"),
+                        "system/controlDict line 2: non-breaking space (U+00A0) at column 8; replace it by an "
+                        "ordinary space");
+    REQUIRE_THROWS_WITH(parse("g (0 \xC2\xA0-9.81);\n"),
+                        "system/controlDict line 1: non-breaking space (U+00A0) at column 6; replace it by an "
+                        "ordinary space");
+    // OpenFOAM's directives and macros are not supported, and say so.
+    REQUIRE_THROWS_WITH(parse("#include \"initialConditions\"\nendTime 1;\n"),
+                        "system/controlDict line 1: the OpenFOAM directive '#include' is not supported; write the "
+                        "entries it would bring into this file itself");
+    REQUIRE_THROWS_WITH(parse("a 1;\n#includeEtc \"caseDicts/setConstraintTypes\"\n"),
+                        "system/controlDict line 2: the OpenFOAM directive '#includeEtc' is not supported; write "
+                        "the entries it would bring into this file itself");
+    REQUIRE_THROWS_WITH(parse("h 0.1;\nL #calc \"2*$h\";\n"),
+                        "system/controlDict line 2: the OpenFOAM directive '#calc' is not supported; write the "
+                        "entries it would bring into this file itself");
+    REQUIRE_THROWS_WITH(parse("h 0.1;\nL $h;\n"),
+                        "system/controlDict line 2: the OpenFOAM macro '$h' is not supported; write the value itself");
+    REQUIRE_THROWS_WITH(parse("min (0 $h);\n"),
+                        "system/controlDict line 1: the OpenFOAM macro '$h' is not supported; write the value itself");
+}
+
+TEST_CASE("a directory where a dictionary file should be is an error naming it", "[dictionary][errors]")
+{
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sphFoam-dictionaryDirectory";
+    std::filesystem::create_directories(dir / "controlDict");
+    REQUIRE_THROWS_WITH(sph::readDictionary((dir / "controlDict").string(), "system/controlDict"),
+                        "system/controlDict: '" + (dir / "controlDict").string() +
+                            "' is a directory, not a dictionary file");
+    std::filesystem::remove_all(dir);
 }
