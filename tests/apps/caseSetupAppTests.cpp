@@ -107,3 +107,41 @@ TEST_CASE("caseSetup: unknown model and bad option", "[caseSetup]")
     CHECK(r.exitCode != 0);
     fs::remove_all(c.parent_path());
 }
+
+TEST_CASE("caseSetup on a case with results refuses, and with -overwrite removes them and writes 0/", "[caseSetup]")
+{
+    const fs::path c = copyTutorial("hydrostatic2D", "setupOverwrite");
+    const std::string q = "-case " + c.string();
+    REQUIRE(runTool("caseSetup", q + " -set dx=0.1").exitCode == 0);
+    const auto run = runTool("sphFoam", q + " -set endTime=0.02 -set writeInterval=0.01");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    REQUIRE(fs::exists(c / "0.02"));
+
+    // Without -overwrite: one line, nothing removed.
+    auto r = runTool("caseSetup", q + " -set dx=0.05");
+    INFO(r.output);
+    CHECK(r.exitCode == 1);
+    CHECK(lineCount(r.output) == 1);
+    CHECK(r.output.find("has results (time folders 0.01 0.02); run caseSetup -overwrite") != std::string::npos);
+    CHECK(fs::exists(c / "0.02"));
+    CHECK(fs::exists(c / "postProcessing"));
+
+    // With it: the old times and postProcessing/ go, 0/ is the new resolution, the .pvd lists it alone.
+    r = runTool("caseSetup", q + " -overwrite -set dx=0.05");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.output.find("Removed 2 time folders and postProcessing/ (-overwrite)") != std::string::npos);
+    CHECK_FALSE(fs::exists(c / "0.01"));
+    CHECK_FALSE(fs::exists(c / "0.02"));
+    CHECK_FALSE(fs::exists(c / "postProcessing"));
+    sph::StateInfo info;
+    (void)sph::io::readParticleFile<2>(c / "0" / "particles.h5", info);
+    CHECK(info.dx == 0.05);
+    std::ifstream pvd(c / "hydrostatic2D.pvd");
+    std::stringstream text;
+    text << pvd.rdbuf();
+    CHECK(text.str().find("0.01") == std::string::npos);
+    CHECK(text.str().find("0/particles.vtp") != std::string::npos);
+    fs::remove_all(c.parent_path());
+}

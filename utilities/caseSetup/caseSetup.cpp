@@ -5,6 +5,7 @@
 #include "case/commandLine.hpp"
 #include "case/overrides.hpp"
 #include "case/timeFolders.hpp"
+#include "core/error.hpp"
 #include "io/particleFile.hpp"
 #include "io/timeFolderWriter.hpp"
 #include "models/schemeSettings.hpp"
@@ -13,6 +14,7 @@
 #include "setup/caseDescriptionOfSetup.hpp"
 #include "setup/initialState.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -21,9 +23,46 @@ struct Dictionaries {
     sph::Dictionary setup, physical, schemes, motion;
 };
 
+// The time folders other than 0/: the results of earlier runs.
+std::vector<sph::TimeFolder> resultFolders(const sph::CaseDirectory& caseDir)
+{
+    std::vector<sph::TimeFolder> folders = sph::listTimeFolders(caseDir.root());
+    std::erase_if(folders, [](const sph::TimeFolder& f) { return f.name == "0"; });
+    return folders;
+}
+
+// A case with results is refused unless -overwrite: then (after the new state is built, so a
+// bad dictionary loses nothing) the old results go, as OpenFOAM's foamCleanCase would remove
+// them: every time folder but 0/, postProcessing/ (the logs of those times) and, without VTK
+// output to rewrite it, the .pvd. Logs (log.*) and other files stay.
+void refuseResults(const sph::CaseDirectory& caseDir, bool overwrite)
+{
+    const std::vector<sph::TimeFolder> results = resultFolders(caseDir);
+    if (results.empty() || overwrite) return;
+    std::string names;
+    for (std::size_t k = 0; k < results.size() && k < 3; ++k) names += (k ? " " : "") + results[k].name;
+    if (results.size() > 3) names += " ... " + results.back().name;
+    throw sph::Error("case '" + caseDir.root().string() + "' has results (time folders " + names +
+                     "); run caseSetup -overwrite to remove them and postProcessing/ before writing 0/, "
+                     "or clean the case first (Allclean)");
+}
+
+void removeResults(const sph::CaseDirectory& caseDir, bool noVTK)
+{
+    const std::vector<sph::TimeFolder> results = resultFolders(caseDir);
+    for (const sph::TimeFolder& f : results) std::filesystem::remove_all(f.path);
+    const bool postProcessing = std::filesystem::remove_all(caseDir.root() / "postProcessing") > 0;
+    if (noVTK) std::filesystem::remove(caseDir.pvdFile());
+    if (!results.empty() || postProcessing)
+        std::cout << "Removed " << results.size() << " time folder" << (results.size() == 1 ? "" : "s")
+                  << (postProcessing ? " and postProcessing/" : "") << " (-overwrite)\n";
+}
+
 template <int D> int setUp(const sph::CommandLine& cl, const Dictionaries& dicts)
 {
     const sph::CaseDirectory caseDir(cl.caseDir());
+    const bool overwrite = cl.values().count("overwrite") > 0;
+    refuseResults(caseDir, overwrite);
     const auto setup = sph::readSetupSettings<D>(dicts.setup);
     const auto fluid = sph::readFluidProperties<D>(dicts.physical);
     const auto schemes = sph::readSchemeSettings(dicts.schemes);
@@ -38,6 +77,7 @@ template <int D> int setUp(const sph::CommandLine& cl, const Dictionaries& dicts
     info.dx = setup.dx;
     info.model = schemes.model;
     info.description = sph::describeCase<D>(setup, schemes.hdx, fluid.g);
+    if (overwrite) removeResults(caseDir, cl.noVTK());
     sph::io::writeTimeFolder<D>(caseDir, particles, info, !cl.noVTK());
     sph::printSummary(std::cout, summary, D);
     std::cout << "Wrote " << (caseDir.root() / "0").string() << "/particles.h5"
@@ -77,7 +117,9 @@ int main(int argc, char** argv)
                             "the wall layers, sets the initial fields and writes the time folder 0/.",
                             {.timeSelection = false, .noVTK = true});
         cl.options().add_options()("upgrade", "add the case description to existing time folders that lack it "
-                                              "(written by an older sphFoam) instead of writing 0/");
+                                              "(written by an older sphFoam) instead of writing 0/")(
+            "overwrite", "on a case with results: remove every time folder but 0/ and postProcessing/, then "
+                         "write 0/ (without it caseSetup refuses such a case)");
         if (!cl.parse(argc, argv)) return 0;
         const sph::CaseDirectory caseDir(cl.caseDir());
         Dictionaries dicts{caseDir.read("system/caseSetupDict"), caseDir.read("constant/physicalProperties"),
