@@ -14,8 +14,12 @@ struct AxisLattice {
     std::size_t lastInterior = 0;
 };
 
+// More nodes along one axis than any machine holds particles for.
+inline constexpr double maxLatticeNodesPerAxis = 1e9;
+
 // Interior nodes: floor(extent/dx) of them from `lo` (extent not a multiple of dx leaves a
-// gap below `hi`). With `layers` > 0, that many wall nodes outside each face.
+// gap below `hi`). With `layers` > 0, that many wall nodes outside each face. Throws sph::Error
+// when the count is not a number in [0, maxLatticeNodesPerAxis] (dx = 1e-100) or `layers` exceeds it.
 [[nodiscard]] AxisLattice axisLattice(double lo, double hi, double dx, int layers);
 
 // Calls f(point, interior) for every node of the tensor-product lattice, where interior

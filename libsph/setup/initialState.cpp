@@ -42,7 +42,81 @@ RegionFields<D> compileRegion(const RegionSpec<D>& r, const std::string& file, c
     return f;
 }
 
+// Lattice nodes along one axis between lo and hi (as axisLattice counts them), as a double.
+double nodesAlong(double lo, double hi, double dx)
+{
+    return std::max(0.0, std::floor((hi - lo) / dx * (1.0 + 1e-12) + 1e-9));
+}
+
+std::string humanBytes(double bytes)
+{
+    std::ostringstream s;
+    s << std::setprecision(3) << bytes / (1024.0 * 1024.0 * 1024.0) << " GiB";
+    return s.str();
+}
+
 } // namespace
+
+double solverBytesPerParticle(int dimension)
+{
+    // about 8 bytes x (2 + 4) x (2D + 1) + 64
+    return 8.0 * 6.0 * (2.0 * dimension + 1.0) + 64.0;
+}
+
+template <int D> SetupEstimate estimateSetup(const SetupSettings<D>& setup, double hdx)
+{
+    const int layers = wallLayers<D>(setup, hdx);
+    double all = 1.0, interior = 1.0;
+    for (int a = 0; a < D; ++a) {
+        const double n = nodesAlong(setup.domainMin[a], setup.domainMax[a], setup.dx);
+        interior *= n;
+        all *= n + (setup.periodic[a] ? 0.0 : 2.0 * layers);
+    }
+    double fluid = 0.0;
+    for (const RegionSpec<D>& r : setup.regions) {
+        const bool box = r.shape == RegionSpec<D>::Shape::box;
+        double nodes = 1.0;
+        for (int a = 0; a < D; ++a) {
+            const double lo = std::max(setup.domainMin[a], box ? r.min[a] : r.centre[a] - r.radius);
+            const double hi = std::min(setup.domainMax[a], box ? r.max[a] : r.centre[a] + r.radius);
+            nodes *= nodesAlong(lo, hi, setup.dx) + 1.0;
+        }
+        fluid += nodes;
+    }
+    SetupEstimate e;
+    e.fluidParticles = std::min(fluid, interior);
+    e.wallParticles = all - interior;
+    e.bytes = solverBytesPerParticle(D) * (e.fluidParticles + e.wallParticles);
+    return e;
+}
+
+void refuseOversizedSetup(const SetupEstimate& e, const std::string& file, double maxParticles, double availableBytes)
+{
+    const double particles = e.fluidParticles + e.wallParticles;
+    std::ostringstream what;
+    what << std::setprecision(3) << "about " << particles << " particles (" << e.fluidParticles << " fluid, "
+         << e.wallParticles << " wall)";
+    if (maxParticles > 0.0 && !(particles <= maxParticles)) {
+        what << ", more than -maxParticles " << std::setprecision(15) << maxParticles << "; raise dx or use fewer wall layers";
+        throw Error(located(file, 0, what.str()));
+    }
+    if (!(e.bytes <= availableBytes)) {
+        what << " needing about " << humanBytes(e.bytes) << ", more than the " << humanBytes(availableBytes)
+             << " of memory available (MemAvailable in /proc/meminfo); raise dx or use fewer wall layers";
+        throw Error(located(file, 0, what.str()));
+    }
+}
+
+double availableMemoryBytes()
+{
+    std::ifstream in("/proc/meminfo");
+    std::string key;
+    double kiB = 0.0;
+    std::string unit;
+    while (in >> key >> kiB >> unit)
+        if (key == "MemAvailable:") return kiB * 1024.0;
+    return std::numeric_limits<double>::infinity();
+}
 
 template <int D>
 ParticleSet<D> buildInitialState(const SetupSettings<D>& setup, const FluidProperties<D>& fluid, double hdx,
@@ -106,10 +180,7 @@ ParticleSet<D> buildInitialState(const SetupSettings<D>& setup, const FluidPrope
     double total = 0.0;
     for (std::size_t i = 0; i < summary.fluidParticles; ++i) total += set.mass[i];
     summary.fluidMass = total;
-    // The solver keeps the state, a saved copy and four RK4 rates of (r, u, rho), plus
-    // per-particle work fields: about 8 bytes x (2 + 4) x (2D + 1) + 64.
-    const double perParticle = 8.0 * 6.0 * (2.0 * D + 1.0) + 64.0;
-    summary.memoryBytes = perParticle * static_cast<double>(set.size());
+    summary.memoryBytes = solverBytesPerParticle(D) * static_cast<double>(set.size());
     return set;
 }
 
@@ -129,6 +200,8 @@ void printSummary(std::ostream& os, const SetupSummary& s, int dimension)
        << "  memory estimate      " << s.memoryBytes / 1048576.0 << " MiB (solver state)\n";
 }
 
+template SetupEstimate estimateSetup<2>(const SetupSettings<2>&, double);
+template SetupEstimate estimateSetup<3>(const SetupSettings<3>&, double);
 template ParticleSet<2> buildInitialState<2>(const SetupSettings<2>&, const FluidProperties<2>&, double, SetupSummary&);
 template ParticleSet<3> buildInitialState<3>(const SetupSettings<3>&, const FluidProperties<3>&, double, SetupSummary&);
 

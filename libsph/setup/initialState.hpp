@@ -6,6 +6,7 @@
 #include "setup/setupSettings.hpp"
 
 #include <iosfwd>
+#include <string>
 
 namespace sph {
 
@@ -28,6 +29,27 @@ template <int D> [[nodiscard]] int wallLayers(const SetupSettings<D>& setup, dou
     if (!setup.walls) return 0;
     return setup.wallLayersSetting > 0 ? setup.wallLayersSetting : autoWallLayers(hdx);
 }
+
+// The solver's bytes per particle (the state, a saved copy, four RK4 rates of (r, u, rho) and
+// per-particle work fields): the memory estimate of SetupSummary.
+[[nodiscard]] double solverBytesPerParticle(int dimension);
+
+// The particles a set-up would make, from the dictionaries alone (nothing is allocated): the wall
+// nodes of the lattice exactly, the fluid ones as the lattice nodes of the regions' bounding
+// boxes (at most the interior). Doubles, so that an absurd request stays a number.
+struct SetupEstimate {
+    double fluidParticles = 0.0, wallParticles = 0.0;
+    double bytes = 0.0;   // solverBytesPerParticle x particles
+};
+template <int D> [[nodiscard]] SetupEstimate estimateSetup(const SetupSettings<D>& setup, double hdx);
+
+// Throws sph::Error (one line naming the file, the estimate and the limit) when the estimate has
+// more than `maxParticles` particles (0: no such limit) or needs more than `availableBytes`.
+void refuseOversizedSetup(const SetupEstimate& estimate, const std::string& file, double maxParticles,
+                          double availableBytes);
+
+// MemAvailable of /proc/meminfo [bytes]; infinity where it cannot be read.
+[[nodiscard]] double availableMemoryBytes();
 
 template <int D>
 [[nodiscard]] ParticleSet<D> buildInitialState(const SetupSettings<D>& setup, const FluidProperties<D>& fluid,

@@ -68,6 +68,11 @@ template <int D> int setUp(const sph::CommandLine& cl, const Dictionaries& dicts
     const auto schemes = sph::readSchemeSettings(dicts.schemes);
     (void)sph::readMotionSettings(dicts.motion);   // validated here so a typo surfaces before any run
 
+    // Refused before anything is allocated when it would not fit.
+    const double maxParticles = cl.values().count("maxParticles") ? cl.values()["maxParticles"].as<double>() : 0.0;
+    sph::refuseOversizedSetup(sph::estimateSetup<D>(setup, schemes.hdx), setup.file, maxParticles,
+                              sph::availableMemoryBytes());
+
     sph::SetupSummary summary;
     const sph::ParticleSet<D> particles = sph::buildInitialState<D>(setup, fluid, schemes.hdx, summary);
     sph::StateInfo info;
@@ -119,7 +124,10 @@ int main(int argc, char** argv)
         cl.options().add_options()("upgrade", "add the case description to existing time folders that lack it "
                                               "(written by an older sphFoam) instead of writing 0/")(
             "overwrite", "on a case with results: remove every time folder but 0/ and postProcessing/, then "
-                         "write 0/ (without it caseSetup refuses such a case)");
+                         "write 0/ (without it caseSetup refuses such a case)")(
+            "maxParticles", boost::program_options::value<double>(),
+            "refuse a set-up estimated at more than N particles (default: refuse only one that would not fit "
+            "in the memory available)");
         if (!cl.parse(argc, argv)) return 0;
         const sph::CaseDirectory caseDir(cl.caseDir());
         Dictionaries dicts{caseDir.read("system/caseSetupDict"), caseDir.read("constant/physicalProperties"),
