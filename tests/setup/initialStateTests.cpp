@@ -1,5 +1,6 @@
 // caseSetup's initial state: lattice counts, masses, wall thickness, initial fields.
 #include "core/error.hpp"
+#include "core/lattice.hpp"
 #include "setup/initialState.hpp"
 
 #include <catch2/catch.hpp>
@@ -141,4 +142,32 @@ TEST_CASE("overlapping regions: the first one owns a node", "[setup]")
     CHECK(s.fluidParticles == 50);
     CHECK(s.regionCounts[0].second == 25);
     CHECK(s.regionCounts[1].second == 25);
+}
+
+TEST_CASE("the estimate from the dictionaries bounds the set-up, and absurd sizes are refused before allocating",
+          "[setup][size]")
+{
+    const std::string tank = "dimension 2; dx 0.01; domain { min (0 0); max (1 0.6); } walls { layers auto; }"
+                             "regions { column { shape box; min (0 0); max (0.4 0.2); pressure 0; } }";
+    const auto setup = sph::readSetupSettings<2>(sph::parseDictionary(tank, "system/caseSetupDict"));
+    const sph::SetupEstimate e = sph::estimateSetup<2>(setup, 2.0);
+    CHECK(e.wallParticles == 108 * 68 - 100 * 60);   // exact
+    CHECK(e.fluidParticles >= 40 * 20);              // the box's nodes, counted inclusively
+    CHECK(e.fluidParticles <= 41 * 21);
+    CHECK(e.bytes == Approx(sph::solverBytesPerParticle(2) * (e.fluidParticles + e.wallParticles)));
+    CHECK_NOTHROW(sph::refuseOversizedSetup(e, "system/caseSetupDict", 0.0, 1e12));
+    REQUIRE_THROWS_WITH(sph::refuseOversizedSetup(e, "system/caseSetupDict", 100.0, 1e12),
+                        Catch::Contains("more than -maxParticles 100;"));
+    REQUIRE_THROWS_WITH(sph::refuseOversizedSetup(e, "system/caseSetupDict", 0.0, 1000.0),
+                        Catch::Contains("of memory available (MemAvailable in /proc/meminfo)"));
+    CHECK(sph::availableMemoryBytes() > 0.0);
+
+    // A tiny dx is a finite, huge estimate (no integer conversion), and the lattice itself refuses it.
+    auto tiny = setup;
+    tiny.dx = 1e-100;
+    CHECK(std::isfinite(sph::estimateSetup<2>(tiny, 2.0).bytes));
+    CHECK(sph::estimateSetup<2>(tiny, 2.0).fluidParticles > 1e190);
+    REQUIRE_THROWS_WITH(sph::axisLattice(0.0, 1.0, 1e-100, 4), Catch::Contains("interior nodes along an axis"));
+    REQUIRE_THROWS_WITH(sph::axisLattice(0.0, 1.0, 0.1, 2000000000), Catch::Contains("wall layers"));
+    CHECK(sph::axisLattice(0.0, 1.0, 0.1, 2).coordinates.size() == 14);
 }
