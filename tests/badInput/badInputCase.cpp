@@ -5,7 +5,7 @@
 //                                    and every file of the case unchanged; exit 0 pass, 1 fail,
 //                                    77 skipped (CTest SKIP_RETURN_CODE)
 //   badInputCase TABLE --markdown    every row (cases prepared in a temporary folder), printed as
-//                                    the table of docs/robustness.md
+//                                    the table of docs/badInput.md
 #include "caseBreakers.hpp"
 #include "folderSnapshot.hpp"
 #include "inputTable.hpp"
