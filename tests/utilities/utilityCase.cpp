@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <hdf5.h>
+
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -35,6 +37,16 @@ void copyTimeFolder(const fs::path& caseDir, const std::string& name)
     fs::create_directories(caseDir / name);
     for (const char* file : {"particles.h5", "particles.vtp"})
         fs::copy_file(caseDir / "0" / file, caseDir / name / file, fs::copy_options::overwrite_existing);
+    // The copy stores the time its name says (the tools refuse a folder that does not).
+    const double time = std::stod(name);
+    const std::string file = (caseDir / name / "particles.h5").string();
+    const hid_t h5 = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(h5 >= 0);
+    const hid_t attribute = H5Aopen(h5, "time", H5P_DEFAULT);
+    REQUIRE(attribute >= 0);
+    REQUIRE(H5Awrite(attribute, H5T_NATIVE_DOUBLE, &time) >= 0);
+    REQUIRE(H5Aclose(attribute) >= 0);
+    REQUIRE(H5Fclose(h5) >= 0);
 }
 
 std::size_t lineCount(const std::string& s)

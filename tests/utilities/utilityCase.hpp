@@ -19,7 +19,8 @@ struct SmallCase {
 // runs caseSetup (REQUIREs success) and returns the case folder.
 std::filesystem::path makeCase(const SmallCase& c, const std::string& tag);
 
-// Copies the time folder 0 to the folder `name` (particles.h5 and particles.vtp).
+// Copies the time folder 0 to the folder `name` (particles.h5 and particles.vtp), with the time
+// attribute of particles.h5 set to the time of the name.
 void copyTimeFolder(const std::filesystem::path& caseDir, const std::string& name);
 
 // Number of lines of text.
