@@ -5,3 +5,9 @@ sph_test(faultTests SOURCES killRestartTests.cpp stopSignalTests.cpp caseLockTes
 target_include_directories(faultTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/apps)
 target_compile_definitions(faultTests PRIVATE SPH_BIN_DIR="$<TARGET_FILE_DIR:sphFoam>")
 add_dependencies(faultTests caseSetup sphFoam)
+
+# One damaged byte in a particle file (every 797th byte in turn) never hangs or crashes a tool.
+set(flipCase ${CMAKE_CURRENT_BINARY_DIR}/flipBytesCase)
+add_test(NAME "faults: a damaged byte in particles.h5 never hangs or crashes a tool"
+  COMMAND sh -c "rm -rf '${flipCase}' && cp -r '${PROJECT_SOURCE_DIR}/tutorials/heaveSloshing2D' '${flipCase}' && '$<TARGET_FILE:caseSetup>' -case '${flipCase}' -noVTK -set dx=0.01 > /dev/null && '${CMAKE_CURRENT_SOURCE_DIR}/flipBytes.sh' '$<TARGET_FILE_DIR:sphFoam>' '${flipCase}' 797")
+sph_script_test_properties("faults: a damaged byte in particles.h5 never hangs or crashes a tool")
