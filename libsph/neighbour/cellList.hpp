@@ -70,6 +70,7 @@ template <int D> class CellList {
     void build(const std::vector<Vec<D>>& positions)
     {
         const std::size_t n = positions.size();
+        listed_ = false;
         oldCell_.resize(n);
         cellStart_.assign(cellCount_ + 1, 0);
         for (std::size_t k = 0; k < n; ++k) {
@@ -95,8 +96,92 @@ template <int D> class CellList {
     template <class F> void forEachNeighbour(std::size_t i, const std::vector<Vec<D>>& positions, F&& f) const
     {
         assert(positions.size() == sortedCell_.size() && i < positions.size());
-        visit(sortedCell_[i], positions[i], positions, f);
+        // One loop calls f (so that the compiler inlines it once): over the recorded candidates,
+        // or over the cell scan's hits gathered first.
+        const std::uint32_t* index = listIndex_.data();
+        const std::uint8_t* shift = listShift_.empty() ? nullptr : listShift_.data();
+        std::size_t begin = 0, end = 0;
+        if (listed_) {
+            begin = listStart_[i];
+            end = listStart_[i + 1];
+        } else {
+            end = gatherHits(i, positions, index, shift);
+        }
+        walk(i, positions, index, shift, begin, end, f);
     }
+
+    // The candidate list (a Verlet list over these cells): for every particle, the candidates the
+    // cell scan visits within support * (1 + skin) of the positions given, in the scan's order.
+    // forEachNeighbour then walks that list with the same support test, so it calls f for the same
+    // pairs in the same order with the same rij and r2 as the cell scan, as long as no particle
+    // has moved by skin * support / 2 or more since: keepCandidates() checks that and records the
+    // list again from the current positions (with the same cells) when it fails. build() drops it.
+    void recordCandidates(const std::vector<Vec<D>>& positions, double skin)
+    {
+        if (!(skin > 0.0) || !std::isfinite(skin)) throw Error("CellList: the candidate skin must be positive, got " + str(skin));
+        if (positions.size() != sortedCell_.size() || positions.size() >= std::size_t(UINT32_MAX)) {
+            throw Error("CellList: recordCandidates needs the positions of the last build (below 2^32 particles)");
+        }
+        skin_ = skin;
+        listed_ = false;
+        reference_ = positions;
+        bool periodicAxis = false;
+        for (int a = 0; a < D; ++a) periodicAxis = periodicAxis || periodic_[a];
+        const std::size_t n = positions.size();
+        const double outer = support_ * (1.0 + skin);
+        const double outer2 = outer * outer;
+        const auto m = static_cast<std::ptrdiff_t>(n);
+        listStart_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t k = 0; k < m; ++k) {
+            const auto i = static_cast<std::size_t>(k);
+            std::size_t count = 0;
+            collect(i, positions, outer2, [&](std::size_t, unsigned) { ++count; });
+            listStart_[i + 1] = count;
+        }
+        for (std::size_t i = 0; i < n; ++i) listStart_[i + 1] += listStart_[i];
+        listIndex_.resize(listStart_[n]);
+        listShift_.resize(periodicAxis ? listStart_[n] : 0);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t k = 0; k < m; ++k) {
+            const auto i = static_cast<std::size_t>(k);
+            std::size_t at = listStart_[i];
+            collect(i, positions, outer2, [&](std::size_t j, unsigned code) {
+                listIndex_[at] = std::uint32_t(j);
+                if (periodicAxis) listShift_[at] = std::uint8_t(code);
+                ++at;
+            });
+        }
+        listed_ = true;
+        ++records_;
+    }
+
+    // Keeps the candidate list valid for `positions` (the same particles, in the order of the last
+    // build): records it again when a particle has moved skin * support / 2 or more (or by a
+    // non-finite amount) since it was recorded. Returns whether it recorded.
+    bool keepCandidates(const std::vector<Vec<D>>& positions)
+    {
+        if (!listed_) return false;
+        if (positions.size() == reference_.size()) {
+            const auto m = static_cast<std::ptrdiff_t>(positions.size());
+            double largest2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest2)
+            for (std::ptrdiff_t k = 0; k < m; ++k) {
+                const double d2 = (positions[std::size_t(k)] - reference_[std::size_t(k)]).squaredNorm();
+                largest2 = std::isfinite(d2) ? std::max(largest2, d2) : HUGE_VAL;
+            }
+            // 2 |d| < skin support (with a margin for round-off): no pair beyond the recorded
+            // radius can have come within the support.
+            const double allowed = 0.5 * skin_ * support_ * (1.0 - 1e-6);
+            if (largest2 < allowed * allowed) return false;
+        }
+        recordCandidates(positions, skin_);
+        return true;
+    }
+    void dropCandidates() { listed_ = false; }
+    [[nodiscard]] bool candidatesRecorded() const { return listed_; }
+    [[nodiscard]] std::size_t candidateCount() const { return listed_ ? listIndex_.size() : 0; }
+    [[nodiscard]] std::size_t candidateRecords() const { return records_; }   // since construction
 
     // The same for an arbitrary point x (probes, wall filling): x is wrapped first on periodic axes,
     // and rij = x - r_j + shift.
@@ -106,7 +191,9 @@ template <int D> class CellList {
         assert(positions.size() == sortedCell_.size());
         Vec<D> y = x;
         wrap(y);
-        visit(cellIndex(y), y, positions, f);
+        visit(cellIndex(y), y, [&](std::size_t b, std::size_t e, const Vec<D>& xs, unsigned) {
+            scan(b, e, xs, positions.data(), f);
+        });
     }
 
     // Maps the periodic coordinates into [lo, hi]; other coordinates are left alone.
@@ -192,8 +279,10 @@ template <int D> class CellList {
         }
     }
 
-    template <class F>
-    void visit(std::size_t cell, const Vec<D>& xi, const std::vector<Vec<D>>& positions, F& f) const
+    // Calls range(begin, end, xs, code) for every run of candidates [begin, end) in the 3^D cells
+    // around `cell`, in the scan's order: xs = xi + the run's periodic shift, code its shift per
+    // axis (2 bits each: 0 none, 1 +period, 2 -period; see shiftOf).
+    template <class R> void visit(std::size_t cell, const Vec<D>& xi, R&& range) const
     {
         const std::size_t nx = std::size_t(n_[0]);
         const std::size_t ny = std::size_t(n_[1]);
@@ -215,8 +304,10 @@ template <int D> class CellList {
                             xs[0] += gx.shift;
                             xs[1] += gy.shift;
                             if constexpr (D == 3) xs[2] += gz.shift;
-                            scan(start[row + std::size_t(gx.first)], start[row + std::size_t(gx.last) + 1],
-                                 xs, positions.data(), f);
+                            const unsigned code = shiftCode(0, gx.shift) | shiftCode(1, gy.shift) << 2 |
+                                                  shiftCode(2, gz.shift) << 4;
+                            range(start[row + std::size_t(gx.first)], start[row + std::size_t(gx.last) + 1], xs,
+                                  code);
                         }
                     }
                 }
@@ -248,6 +339,73 @@ template <int D> class CellList {
                 f(j, d, hitR2[k]);
             }
         }
+    }
+
+    [[nodiscard]] unsigned shiftCode(int a, double shift) const
+    {
+        return shift == 0.0 ? 0u : (shift == period_[std::size_t(a)] ? 1u : 2u);
+    }
+    [[nodiscard]] double shiftOf(int a, unsigned code) const
+    {
+        const unsigned c = (code >> (2 * a)) & 3u;
+        return c == 0 ? 0.0 : (c == 1 ? period_[std::size_t(a)] : -period_[std::size_t(a)]);
+    }
+
+    // The cell scan's candidates j of particle i within sqrt(radius2), in the scan's order: add(j, code).
+    template <class A>
+    void collect(std::size_t i, const std::vector<Vec<D>>& positions, double radius2, A&& add) const
+    {
+        const Vec<D>* p = positions.data();
+        visit(sortedCell_[i], positions[i], [&](std::size_t b, std::size_t e, const Vec<D>& xs, unsigned code) {
+            for (std::size_t j = b; j < e; ++j)
+                if ((xs - p[j]).squaredNorm() < radius2) add(j, code);
+        });
+    }
+
+
+    // f over the candidates index[begin, end) of particle i with the support test: rij, r2 and the
+    // order exactly as the cell scan's (scan()). Out of line, like scan(): f's terms are inlined
+    // here with a budget of their own.
+    template <class F>
+    [[gnu::noinline, gnu::flatten]] void walk(std::size_t i, const std::vector<Vec<D>>& positions, const std::uint32_t* index,
+                                const std::uint8_t* shift, std::size_t begin, std::size_t end, F& f) const
+    {
+        const Vec<D>* p = positions.data();
+        const double s2 = support2_;
+        Vec<D> xs = positions[i];
+        for (int a = 0; a < D; ++a) xs[a] += 0.0;   // as visit() adds the zero shift (-0 becomes +0)
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t j = index[k];
+            Vec<D> d;
+            if (shift) {   // xs + this candidate's periodic shift, as in visit()
+                Vec<D> xk = positions[i];
+                for (int a = 0; a < D; ++a) xk[a] += shiftOf(a, shift[k]);
+                d = xk - p[j];
+            } else {
+                d = xs - p[j];
+            }
+            const double r2 = d.squaredNorm();
+            if (r2 < s2) f(j, d, r2);
+        }
+    }
+
+    // Without a candidate list: the cell scan's hits of particle i (r < support), in the scan's
+    // order, in a per-thread buffer; returns their count. Kept out of line so that
+    // forEachNeighbour stays small enough for the compiler to inline f into it.
+    [[gnu::noinline]] std::size_t gatherHits(std::size_t i, const std::vector<Vec<D>>& positions,
+                                             const std::uint32_t*& index, const std::uint8_t*& shift) const
+    {
+        thread_local std::vector<std::uint32_t> hits;
+        thread_local std::vector<std::uint8_t> codes;
+        hits.clear();
+        codes.clear();
+        collect(i, positions, support2_, [&](std::size_t j, unsigned code) {
+            hits.push_back(std::uint32_t(j));
+            codes.push_back(std::uint8_t(code));
+        });
+        index = hits.data();
+        shift = codes.data();
+        return hits.size();
     }
 
     [[nodiscard]] std::uint32_t checkedCell(const Vec<D>& x, std::size_t k) const
@@ -293,6 +451,16 @@ template <int D> class CellList {
     std::vector<std::uint32_t> sortedCell_;
     std::vector<std::uint32_t> oldCell_; // scratch for build()
     std::vector<std::size_t> cursor_;    // scratch for build()
+
+    // The candidate list (recordCandidates): CSR offsets per particle, indices, shift codes (only
+    // with a periodic axis), the positions it was recorded at.
+    bool listed_ = false;
+    double skin_ = 0.0;
+    std::size_t records_ = 0;
+    std::vector<std::size_t> listStart_;
+    std::vector<std::uint32_t> listIndex_;
+    std::vector<std::uint8_t> listShift_;
+    std::vector<Vec<D>> reference_;
 };
 
 } // namespace sph

@@ -21,6 +21,13 @@ namespace {
 // and it needs no reference positions. Pairs that come within 2h during one step from cells
 // further apart are missed by both partners alike (no loss of conservation) and carry a kernel
 // weight of order (distance moved / h)^3.
+// The candidate list over those cells (CellList::recordCandidates), recorded once per step and
+// walked by every pass of the four stages: the cell scan's candidates within (1 + skin) of the
+// support, so each pass visits the pairs of the cell scan in the same order (bit-identical
+// sums). It is recorded again within a step only if a particle moves skin * support / 2, which
+// the time-step limit keeps far off (a step moves a particle a few % of h).
+constexpr double candidateSkin = 0.1;
+
 template <int D> CellList<D> makeCells(const SolverSetup<D>& s, double support)
 {
     return caseCellList<D>(CaseBox<D>{s.boxLo, s.boxHi, s.periodic}, support);
@@ -74,6 +81,7 @@ template <int D> TankKinematics FluidSolver<D>::tank() const
 template <int D> void FluidSolver<D>::rebuildNeighbours()
 {
     (void)sortByCellAndId<D>(set_, cells_);
+    cells_.recordCandidates(set_.position, candidateSkin);
     for (std::size_t i = 0; i < set_.size(); ++i) fluidMask_[i] = set_.kind[i] == Kind::fluid ? 1.0 : 0.0;
     activeWalls_ = wallsNearFluid<D>(set_, viscousVelocity_, cells_, setup_.fluid);
 }
@@ -82,6 +90,7 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
 {
     const std::size_t n = set_.size();
     const FluidProperties<D>& fluid = setup_.fluid;
+    cells_.keepCandidates(set_.position);
     // Wall filling with the frame acceleration known before this stage's fluid force.
     const Vec<D> gWall =
         fluid.g - (setup_.tank ? Vec<D>(setup_.tank->wallFillAcceleration(t) * setup_.up) : Vec<D>::Zero());
@@ -164,6 +173,7 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
         time_ = lands ? targetTime : t0 + dt;
         if (setup_.wallGuard) guardWalls();
         checkState(time_);
+        cells_.keepCandidates(set_.position);   // for the refresh and the function objects
         if (setup_.tank) setup_.tank->accept(dt);
     } catch (const Error& e) {
         for (std::size_t i = 0; i < n; ++i) {
@@ -237,6 +247,7 @@ template <int D> void FluidSolver<D>::checkState(double t) const
 
 template <int D> void FluidSolver<D>::refreshDerivedFields()
 {
+    cells_.keepCandidates(set_.position);
     for (std::size_t i = 0; i < set_.size(); ++i) {
         if (set_.kind[i] != Kind::fluid) continue;
         set_.pressure[i] = setup_.fluid.pressure(set_.density[i]);
@@ -252,6 +263,7 @@ template <int D> void FluidSolver<D>::sortById()
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) { return set_.id[a] < set_.id[b]; });
     reorder(set_, order);
+    cells_.dropCandidates();   // indices of the cell order
 }
 
 template <int D> SolverView<D> FluidSolver<D>::view() const

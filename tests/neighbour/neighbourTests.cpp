@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <thread>
@@ -264,4 +265,75 @@ TEST_CASE("Cell list: concurrent queries from several threads", "[neighbour]")
     a.join();
     b.join();
     CHECK(serial == parallel);
+}
+
+namespace {
+
+// Every call of forEachNeighbour over all particles, bit for bit: (i, j, rij, r2) in call order.
+template <int D> std::vector<std::tuple<std::size_t, std::size_t, Vec<D>, double>> calls(const CellList<D>& cells,
+                                                                                          const std::vector<Vec<D>>& x)
+{
+    std::vector<std::tuple<std::size_t, std::size_t, Vec<D>, double>> out;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        cells.forEachNeighbour(i, x, [&](std::size_t j, const Vec<D>& rij, double r2) { out.emplace_back(i, j, rij, r2); });
+    return out;
+}
+
+// The candidate list calls f exactly as the cell scan does (same pairs, order, rij and r2 bits)
+// after every particle has moved by up to `move` (in units of the support) from the build.
+template <int D>
+void compareCandidates(const Vec<D>& lo, const Vec<D>& hi, double support, const std::array<bool, D>& periodic,
+                       double move, bool expectRecord, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    CellList<D> cells(lo, hi, support, periodic);
+    ParticleSet<D> set = makeSet(cells, 500, rng, false);
+    sortByCell(cells, set);
+    const double skin = 0.1;
+    cells.recordCandidates(set.position, skin);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Vec<D>> x = set.position;
+    for (Vec<D>& p : x) {
+        Vec<D> d;
+        for (int a = 0; a < D; ++a) d[a] = u(rng);
+        if (d.norm() > 1.0) d /= d.norm();
+        p += move * support * d;   // not wrapped: a jump by the period would record again
+    }
+    INFO("D = " << D << ", support " << support << ", move " << move << ", periodic x " << periodic[0]);
+    CHECK(cells.keepCandidates(x) == expectRecord);
+    CHECK(cells.candidatesRecorded());
+    const auto listed = calls(cells, x);
+    cells.dropCandidates();
+    const auto scanned = calls(cells, x);
+    REQUIRE(listed.size() == scanned.size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < listed.size(); ++k) {
+        const auto& [i1, j1, r1, q1] = listed[k];
+        const auto& [i2, j2, r2, q2] = scanned[k];
+        bool same = i1 == i2 && j1 == j2 && std::memcmp(&q1, &q2, sizeof(double)) == 0;
+        for (int a = 0; a < D; ++a) same = same && std::memcmp(&r1[a], &r2[a], sizeof(double)) == 0;
+        differ += !same;
+    }
+    CHECK(differ == 0);
+}
+
+} // namespace
+
+TEST_CASE("Cell list: the candidate list visits the cell scan's pairs bit for bit", "[neighbour]")
+{
+    for (const double move : {0.0, 0.02, 0.049}) {   // within skin / 2: the list recorded at the build holds
+        compareCandidates<2>(Vec<2>(-0.3, 0.2), Vec<2>(1.7, 0.9), 0.11, {false, false}, move, false, 21);
+        compareCandidates<2>(Vec<2>(-0.3, 0.2), Vec<2>(1.7, 0.9), 0.11, {true, true}, move, false, 22);
+        compareCandidates<3>(Vec<3>(0.1, -0.5, 0.0), Vec<3>(1.1, 0.5, 0.75), 0.15, {true, false, true}, move, false, 23);
+    }
+    // Beyond skin / 2 keepCandidates records the list again from the moved positions.
+    compareCandidates<2>(Vec<2>(-0.3, 0.2), Vec<2>(1.7, 0.9), 0.11, {true, false}, 0.3, true, 24);
+    compareCandidates<3>(Vec<3>(0.1, -0.5, 0.0), Vec<3>(1.1, 0.5, 0.75), 0.15, {false, true, false}, 0.3, true, 25);
+    // Fewer than 3 cells along a periodic axis: the same particle seen with two shifts.
+    compareCandidates<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.45, {true, true}, 0.04, false, 26);
+    CellList<2> cells(Vec<2>(0, 0), Vec<2>(1, 1), 0.2);
+    CHECK_THROWS_WITH(cells.recordCandidates(std::vector<Vec<2>>(3, Vec<2>::Zero()), 0.1),
+                      Catch::Contains("positions of the last build"));
+    cells.build(std::vector<Vec<2>>(3, Vec<2>::Zero()));
+    CHECK_THROWS_WITH(cells.recordCandidates(std::vector<Vec<2>>(3, Vec<2>::Zero()), 0.0), Catch::Contains("skin"));
 }
