@@ -1,5 +1,6 @@
 // CellList<D>: cell-linked list over a box [lo, hi] with optional periodic axes. build() counting-
-// sorts the particles by cell; forEachNeighbour() then walks the 3^D cells as contiguous index ranges.
+// sorts the particles by cell; forEachNeighbour() then walks the 3^D cells as contiguous index ranges,
+// or the candidate list of those cells that recordCandidates() keeps (the same pairs, in the same order).
 #pragma once
 #include "core/error.hpp"
 #include "core/vec.hpp"
