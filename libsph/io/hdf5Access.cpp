@@ -102,6 +102,16 @@ void writeAttributeOfShape(const File& file, const std::string& attribute, hid_t
         fail(file.name, "cannot write attribute '" + attribute + "'");
 }
 
+// The type of a string attribute: fixed length and null-padded, so the value lives in the
+// attribute itself, not in a global heap that a damaged byte can send a reader into without end.
+Hid fixedStringType(const std::string& value)
+{
+    Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), std::max<std::size_t>(1, value.size()));
+    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+    return type;
+}
+
 void writeScalarAttribute(const File& file, const std::string& attribute, hid_t fileType, hid_t memType,
                           const void* value)
 {
@@ -287,11 +297,7 @@ void writeAttribute(const File& file, const std::string& attribute, const std::v
 // H5T_C_S1 can read it (HDF5 has no ASCII <-> UTF-8 conversion path).
 void writeAttribute(const File& file, const std::string& attribute, const std::string& value)
 {
-    // Fixed length: the value lives in the attribute itself, not in a global heap that a damaged
-    // byte can send a reader into without end.
-    const Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), std::max<std::size_t>(1, value.size()));
-    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+    const Hid type = fixedStringType(value);
     writeScalarAttribute(file, attribute, type.get(), type.get(), value.c_str());
 }
 
@@ -307,9 +313,7 @@ void writeDatasetAttribute(const File& file, const std::string& dataset, const s
 {
     const Hid object = openDataset(file, dataset);
     if (H5Aexists(object.get(), attribute.c_str()) > 0) H5Adelete(object.get(), attribute.c_str());
-    const Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), std::max<std::size_t>(1, value.size()));
-    H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+    const Hid type = fixedStringType(value);
     const Hid space(H5Screate(H5S_SCALAR), H5Sclose);
     const Hid id(H5Acreate2(object.get(), attribute.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
                  H5Aclose);

@@ -64,6 +64,7 @@ template <int D> class CellList {
         }
         cellCount_ = cells;
         cellStart_.assign(cellCount_ + 1, 0);
+        fillShiftVectors();
     }
 
     // Counting sort by cell: permutation()[new] = old, stable within a cell; cellStart() has
@@ -351,6 +352,11 @@ template <int D> class CellList {
         const unsigned c = (code >> (2 * a)) & 3u;
         return c == 0 ? 0.0 : (c == 1 ? period_[std::size_t(a)] : -period_[std::size_t(a)]);
     }
+    void fillShiftVectors()
+    {
+        for (unsigned code = 0; code < shiftVector_.size(); ++code)
+            for (int a = 0; a < D; ++a) shiftVector_[code][a] = shiftOf(a, code);
+    }
 
     // The cell scan's candidates j of particle i within sqrt(radius2), in the scan's order: add(j, code).
     template <class A>
@@ -373,18 +379,12 @@ template <int D> class CellList {
     {
         const Vec<D>* p = positions.data();
         const double s2 = support2_;
-        Vec<D> xs = positions[i];
-        for (int a = 0; a < D; ++a) xs[a] += 0.0;   // as visit() adds the zero shift (-0 becomes +0)
+        const Vec<D>& xi = positions[i];
+        // xi + the candidate's periodic shift, added as visit() adds it (the zero shift too: -0
+        // becomes +0), from the table of shift vectors by code.
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t j = index[k];
-            Vec<D> d;
-            if (shift) {   // xs + this candidate's periodic shift, as in visit()
-                Vec<D> xk = positions[i];
-                for (int a = 0; a < D; ++a) xk[a] += shiftOf(a, shift[k]);
-                d = xk - p[j];
-            } else {
-                d = xs - p[j];
-            }
+            const Vec<D> d = Vec<D>(xi + shiftVector_[shift ? shift[k] : 0u]) - p[j];
             const double r2 = d.squaredNorm();
             if (r2 < s2) f(j, d, r2);
         }
@@ -462,6 +462,7 @@ template <int D> class CellList {
     std::vector<std::uint32_t> listIndex_;
     std::vector<std::uint8_t> listShift_;
     std::vector<Vec<D>> reference_;
+    std::array<Vec<D>, 64> shiftVector_;   // shiftVector_[code][a] = shiftOf(a, code)
 };
 
 } // namespace sph

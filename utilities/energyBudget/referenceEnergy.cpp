@@ -58,16 +58,8 @@ ReferenceEnergy readReferenceEnergy(const CaseDirectory& caseDir)
     if (hasBudget) b.checkKnownKeys({"L", "H", "W", "amplitude", "frequency"});
 
     const bool needCase = !(b.found("L") && b.found("H") && b.found("W"));
-    if (needCase) {
-        ReferenceEnergy fromCase;
-        lengthsFromCase(caseDir, fromCase);
-        r.L = fromCase.L;
-        r.H = fromCase.H;
-        r.W = fromCase.W;
-        r.lengthsFrom = fromCase.lengthsFrom;
-    } else {
-        r.lengthsFrom = "system/energyBudgetDict";
-    }
+    if (needCase) lengthsFromCase(caseDir, r);
+    else r.lengthsFrom = "system/energyBudgetDict";
     if (b.found("L")) r.L = b.get<double>("L");
     if (b.found("H")) r.H = b.get<double>("H");
     if (b.found("W")) r.W = b.get<double>("W");
