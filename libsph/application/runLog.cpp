@@ -6,17 +6,14 @@
 
 namespace sph {
 
-namespace {
-
-std::string duration(double seconds)
+std::string durationText(double seconds)
 {
+    if (!(seconds < 1e9)) return "--:--:--";   // unknown (no progress yet) or beyond any run
     const auto s = static_cast<long>(std::max(0.0, seconds));
     char buf[32];
     std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
     return buf;
 }
-
-} // namespace
 
 RunLog::RunLog(double startTime, std::int64_t startStep, double endTime, double progressInterval,
                std::size_t fluidCount)
@@ -37,7 +34,7 @@ void RunLog::progress(double time, double dt, std::int64_t step)
     const double simRate = (time - startTime_) / wall;
     std::printf("t = %-10.6g dt = %-10.4g step %-8lld %8.1f steps/s %10.4g particle-steps/s  ETA %s\n", time, dt,
                 static_cast<long long>(step), rate, rate * static_cast<double>(fluidCount_),
-                duration((endTime_ - time) / std::max(simRate, 1e-300)).c_str());
+                durationText((endTime_ - time) / std::max(simRate, 1e-300)).c_str());
     std::fflush(stdout);
 }
 

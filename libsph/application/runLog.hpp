@@ -9,6 +9,10 @@
 
 namespace sph {
 
+// hh:mm:ss of a duration (negative: 00:00:00); "--:--:--" when it is unknown (not finite, as the
+// ETA before any progress) or longer than 1e9 s.
+[[nodiscard]] std::string durationText(double seconds);
+
 class RunLog {
 public:
     using Clock = std::chrono::steady_clock;

@@ -144,6 +144,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     const FluidProperties<D> fluid = readFluidProperties<D>(dicts.physical);
     const MotionSettings motion = readMotionSettings(dicts.motion);
 
+    refuseOversizedStart(start, schemes.hdx);
     StartState<D> state = readStartState<D>(start);
     const StateInfo& info = state.info;
     const SolverSetup<D> setup =
@@ -228,7 +229,8 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
             log.progress(solver.time(), dt, solver.step());
         }
     } catch (const SolverFailure& e) {
-        write("Wrote the last good state at");
+        // The solver is back at the last good state; a folder already on disk is not rewritten.
+        if (solver.time() != lastWritten) write("Wrote the last good state at");
         finish("failed", 0);
         throw Error(std::string(e.what()) + "; the last good state is in time folder " + timeName(solver.time()));
     }

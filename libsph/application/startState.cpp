@@ -6,6 +6,10 @@
 #include "core/error.hpp"
 #include "io/particleChecks.hpp"
 #include "io/particleFile.hpp"
+#include "io/timeFolderWriter.hpp"
+#include "setup/initialState.hpp"
+
+#include <cstdio>
 
 namespace sph {
 
@@ -21,6 +25,11 @@ TimeFolder startFolder(const CaseDirectory& caseDir, const ControlSettings& cont
         if (!start && sameTime(f.time, control.startTime)) start = &f;
     if (!start)
         throw Error("system/controlDict: startTime " + timeName(control.startTime) + " has no time folder with particles.h5");
+    // Every other folder stores the time its name says, so the run's .pvd and a later restart see
+    // the states at their times (startDimension checks the start folder; a damaged file is reported
+    // by whatever reads it, not here).
+    for (const TimeFolder& f : folders)
+        if (&f != start) checkStoredTime(f, io::storedTime(f));
     const fs::path file = start->path / "particles.h5";
     if (!fs::exists(file))
         throw Error(file.string() + ": no such file: time folder " + start->name +
@@ -43,6 +52,23 @@ int startDimension(const CaseDirectory& caseDir, const TimeFolder& start)
     }
     checkStoredTime(start, header.time);
     return header.dimension;
+}
+
+void refuseOversizedStart(const TimeFolder& start, double hdx)
+{
+    const io::ParticleFileHeader header = io::readParticleFileHeader(start.path / "particles.h5");
+    const double particles = static_cast<double>(header.particles);
+    const double needed = particles * runBytesPerParticle(header.dimension, hdx);
+    const double available = availableMemoryBytes();
+    if (needed <= available) return;
+    constexpr double GiB = 1024.0 * 1024.0 * 1024.0;
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "%s/particles.h5: %.0f particles need about %.3g GiB to run (h/dx %g), more than the %.3g GiB this "
+                  "process may take (MemAvailable in /proc/meminfo, or ulimit -v when lower); a coarser dx "
+                  "(caseSetup) or a larger machine",
+                  start.name.c_str(), particles, needed / GiB, hdx, available / GiB);
+    throw Error(text);
 }
 
 template <int D> StartState<D> readStartState(const TimeFolder& start)

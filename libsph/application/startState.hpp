@@ -18,6 +18,11 @@ namespace sph {
 // and describes the same case as 0/particles.h5 (when the start is a later folder).
 [[nodiscard]] int startDimension(const CaseDirectory& caseDir, const TimeFolder& start);
 
+// Refuses, before anything is allocated, a start whose particles (counted in the file's header)
+// need more memory than the process may take (setup/initialState.hpp: runBytesPerParticle at
+// h/dx `hdx`, availableMemoryBytes): one sph::Error naming the file, the count and the sizes.
+void refuseOversizedStart(const TimeFolder& start, double hdx);
+
 template <int D> struct StartState {
     StateInfo info;
     ParticleSet<D> particles;

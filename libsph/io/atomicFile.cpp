@@ -4,16 +4,52 @@
 #include "core/error.hpp"
 #include "io/durable.hpp"
 
+#include <cerrno>
+#include <charconv>
+#include <csignal>
+#include <string>
 #include <system_error>
+
+#include <unistd.h>
 
 namespace sph::io {
 
 std::filesystem::path temporaryPath(const std::filesystem::path& file)
 {
     std::filesystem::path tmp = file;
-    tmp += ".tmp";
+    tmp += "." + std::to_string(::getpid()) + ".tmp";
     return tmp;
 }
+
+namespace {
+
+// Removes "<file>.tmp" (the name of older versions) and every "<file>.<pid>.tmp" whose process
+// no longer runs; a temporary of a live process (another utility writing the same file) stays.
+void removeStaleTemporaries(const std::filesystem::path& file, const std::filesystem::path& folder)
+{
+    const std::string base = file.filename().string();
+    const std::string legacy = base + ".tmp", prefix = base + ".";
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        bool stale = name == legacy;
+        if (!stale && name.size() > prefix.size() + 4 && name.compare(0, prefix.size(), prefix) == 0 &&
+            name.compare(name.size() - 4, 4, ".tmp") == 0) {
+            const char* first = name.data() + prefix.size();
+            const char* last = name.data() + name.size() - 4;
+            long pid = 0;
+            const auto [end, parsed] = std::from_chars(first, last, pid);
+            // "<file>.<digits>.tmp" only ("<file>.vtp.tmp" is another file's); a live process keeps its own
+            stale = parsed == std::errc() && end == last && pid > 0 &&
+                    (pid == ::getpid() || (::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH));
+        }
+        if (!stale) continue;
+        std::error_code ignored;
+        std::filesystem::remove(entry.path(), ignored);
+    }
+}
+
+} // namespace
 
 void writeAtomically(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path& temporary)>& write)
@@ -28,7 +64,7 @@ void writeAtomically(const std::filesystem::path& file,
         std::filesystem::remove(tmp, ignored);
     };
     try {
-        discard(); // a stale temporary left by a killed run
+        removeStaleTemporaries(file, folder);   // left by a killed run
         write(tmp);
         syncFile(tmp);   // the data is on the disk before the name points at it
     } catch (const std::filesystem::filesystem_error& e) {

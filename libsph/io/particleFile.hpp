@@ -4,6 +4,7 @@
 #pragma once
 #include "core/particleSet.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -20,11 +21,13 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleSet<D>& 
 // particle file (missing, truncated, not HDF5, no dimension attribute).
 [[nodiscard]] int readParticleFileDimension(const std::filesystem::path& file);
 
-// The root attributes alone (no dataset is read): dimension, time, dx and the case description.
+// The root attributes and the particle count (the rows of 'position'; no dataset is read):
+// dimension, time, dx and the case description.
 struct ParticleFileHeader {
     int dimension = 2;
     double time = 0.0;
     double dx = 0.0;
+    std::uint64_t particles = 0;
     std::optional<CaseDescription> description;
 };
 [[nodiscard]] ParticleFileHeader readParticleFileHeader(const std::filesystem::path& file);

@@ -88,6 +88,8 @@ ParticleFileHeader readParticleFileHeader(const std::filesystem::path& file)
     header.time = hdf5::readDoubleAttribute(h5, "time");
     header.dx = hdf5::readDoubleAttribute(h5, "dx");
     header.description = readCaseAttributes(h5, header.dimension, header.dx);
+    const hdf5::Shape position = hdf5::shapeOf(h5, "position");
+    header.particles = position.empty() ? 0 : position[0];
     return header;
 }
 

@@ -30,11 +30,20 @@ void writeTimeFolder(const CaseDirectory& caseDir, const ParticleSet<D>& particl
     if (vtk) refreshPvd(caseDir);
 }
 
+double storedTime(const TimeFolder& folder)
+{
+    try {
+        return readParticleFileHeader(folder.path / "particles.h5").time;
+    } catch (const Error&) {
+        return folder.time;
+    }
+}
+
 void refreshPvd(const CaseDirectory& caseDir)
 {
     std::vector<PvdEntry> entries;
     for (const TimeFolder& f : listTimeFolders(caseDir.root()))
-        if (fs::exists(f.path / "particles.vtp")) entries.push_back({f.time, f.name + "/particles.vtp"});
+        if (fs::exists(f.path / "particles.vtp")) entries.push_back({storedTime(f), f.name + "/particles.vtp"});
     writePvd(caseDir.pvdFile(), entries);
 }
 

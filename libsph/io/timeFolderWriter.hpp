@@ -3,6 +3,7 @@
 // filled as .<time>.writing and renamed to <time> when complete (io/stagedFolder.hpp).
 #pragma once
 #include "case/caseDirectory.hpp"
+#include "case/timeFolders.hpp"
 #include "core/particleSet.hpp"
 
 namespace sph::io {
@@ -10,7 +11,12 @@ namespace sph::io {
 template <int D>
 void writeTimeFolder(const CaseDirectory& caseDir, const ParticleSet<D>& particles, const StateInfo& info, bool vtk);
 
-// Rewrites <case>.pvd from the time folders that hold a particles.vtp (unchanged: not rewritten).
+// Rewrites <case>.pvd from the time folders that hold a particles.vtp (unchanged: not rewritten),
+// each at the time its particles.h5 stores.
 void refreshPvd(const CaseDirectory& caseDir);
+
+// The time <folder>/particles.h5 stores; the time of the folder's name when the file cannot be
+// read (the tool that reads it reports the damage).
+[[nodiscard]] double storedTime(const TimeFolder& folder);
 
 } // namespace sph::io

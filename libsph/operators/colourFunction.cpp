@@ -4,7 +4,9 @@
 #include "core/error.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 namespace sph {
 
@@ -25,8 +27,22 @@ template <int D> ScalarGrid<D> gridAroundFluid(const StageFields<D>& f, double s
     ScalarGrid<D> grid;
     grid.spacing = spacing;
     grid.origin = lo - Vec<D>::Constant(margin);
-    for (int a = 0; a < D; ++a)
-        grid.count[a] = static_cast<int>(std::ceil((hi[a] - lo[a] + 2.0 * margin) / spacing - 1e-9)) + 1;
+    // Counted in doubles first: a particle far from the rest (a run that blew up) or a tiny
+    // spacing would overflow an int, and such a grid would not fit in memory anyway.
+    constexpr double maxNodes = 1e9;
+    double nodes = 1.0;
+    for (int a = 0; a < D; ++a) {
+        const double count = std::ceil((hi[a] - lo[a] + 2.0 * margin) / spacing - 1e-9) + 1.0;
+        nodes *= count;
+        if (!(spacing > 0.0) || !std::isfinite(count) || !(nodes <= maxNodes)) {
+            std::ostringstream what;
+            what << std::setprecision(6) << "colour grid: the fluid spans " << hi[a] - lo[a] << " m along "
+                 << "xyz"[a] << " (from " << lo[a] << " to " << hi[a] << "), more than 1e9 grid nodes at spacing "
+                 << spacing << " m; a particle far from the rest of the fluid?";
+            throw Error(what.str());
+        }
+        grid.count[a] = static_cast<int>(count);
+    }
     return grid;
 }
 

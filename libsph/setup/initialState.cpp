@@ -13,6 +13,8 @@
 #include <ostream>
 #include <sstream>
 
+#include <sys/resource.h>
+
 namespace sph {
 
 int autoWallLayers(double hdx) { return static_cast<int>(std::ceil(2.0 * hdx - 1e-9)); }
@@ -63,6 +65,15 @@ double solverBytesPerParticle(int dimension)
     return 8.0 * 6.0 * (2.0 * dimension + 1.0) + 64.0;
 }
 
+double runBytesPerParticle(int dimension, double hdx)
+{
+    constexpr double bytesPerNeighbour = 9.0;
+    constexpr double pi = 3.14159265358979323846;
+    const double reach = 2.0 * hdx;   // the support radius 2h in dx
+    const double neighbours = dimension == 2 ? pi * reach * reach : 4.0 / 3.0 * pi * reach * reach * reach;
+    return solverBytesPerParticle(dimension) + bytesPerNeighbour * neighbours;
+}
+
 template <int D> SetupEstimate estimateSetup(const SetupSettings<D>& setup, double hdx)
 {
     const int layers = wallLayers<D>(setup, hdx);
@@ -102,20 +113,40 @@ void refuseOversizedSetup(const SetupEstimate& e, const std::string& file, doubl
     }
     if (!(e.bytes <= availableBytes)) {
         what << " needing about " << humanBytes(e.bytes) << ", more than the " << humanBytes(availableBytes)
-             << " of memory available (MemAvailable in /proc/meminfo); raise dx or use fewer wall layers";
+             << " of memory available (MemAvailable in /proc/meminfo, or ulimit -v when lower); raise dx or use fewer "
+                "wall layers";
         throw Error(located(file, 0, what.str()));
     }
 }
 
+namespace {
+
+// The value of `key` in a /proc file of "key: value kB" lines, in bytes; infinity when absent.
+double procKilobytes(const char* file, const std::string& key)
+{
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.compare(0, key.size(), key) != 0) continue;
+        std::istringstream fields(line.substr(key.size()));
+        double kiB = 0.0;
+        if (fields >> kiB) return kiB * 1024.0;
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
+} // namespace
+
 double availableMemoryBytes()
 {
-    std::ifstream in("/proc/meminfo");
-    std::string key;
-    double kiB = 0.0;
-    std::string unit;
-    while (in >> key >> kiB >> unit)
-        if (key == "MemAvailable:") return kiB * 1024.0;
-    return std::numeric_limits<double>::infinity();
+    double available = procKilobytes("/proc/meminfo", "MemAvailable:");
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+        const double used = procKilobytes("/proc/self/status", "VmSize:");
+        const double room = static_cast<double>(limit.rlim_cur) - (std::isfinite(used) ? used : 0.0);
+        available = std::min(available, std::max(room, 0.0));
+    }
+    return available;
 }
 
 template <int D>

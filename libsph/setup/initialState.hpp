@@ -34,6 +34,11 @@ template <int D> [[nodiscard]] int wallLayers(const SetupSettings<D>& setup, dou
 // per-particle work fields): the memory estimate of SetupSummary.
 [[nodiscard]] double solverBytesPerParticle(int dimension);
 
+// A run's bytes per particle with h = hdx dx: solverBytesPerParticle plus the neighbour lists,
+// about 9 bytes per neighbour within the support 2h (pi (2 hdx)^2 of them in 2D, 4/3 pi (2 hdx)^3
+// in 3D); docs/results/performance.md has the measured memory it is checked against.
+[[nodiscard]] double runBytesPerParticle(int dimension, double hdx);
+
 // The particles a set-up would make, from the dictionaries alone (nothing is allocated): the wall
 // nodes of the lattice exactly, the fluid ones as the lattice nodes of the regions' bounding
 // boxes (at most the interior). Doubles, so that an absurd request stays a number.
@@ -48,7 +53,8 @@ template <int D> [[nodiscard]] SetupEstimate estimateSetup(const SetupSettings<D
 void refuseOversizedSetup(const SetupEstimate& estimate, const std::string& file, double maxParticles,
                           double availableBytes);
 
-// MemAvailable of /proc/meminfo [bytes]; infinity where it cannot be read.
+// The memory this process may still take [bytes]: MemAvailable of /proc/meminfo, or the room left
+// under the address-space limit (ulimit -v) when that is lower; infinity where neither is known.
 [[nodiscard]] double availableMemoryBytes();
 
 template <int D>

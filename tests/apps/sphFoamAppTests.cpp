@@ -1,5 +1,6 @@
 // sphFoam as a user runs it on a coarse copy of tutorials/hydrostatic2D: time folders, .pvd and log,
 // restart equivalence, the failure stop with the last good state, and input errors.
+#include "application/runLog.hpp"
 #include "io/particleFile.hpp"
 #include "runTool.hpp"
 
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <regex>
 #include <sstream>
@@ -97,6 +99,15 @@ std::vector<double> lastRow(const fs::path& file)
 }
 
 } // namespace
+
+TEST_CASE("the log's ETA is hh:mm:ss, and --:--:-- when it is unknown or beyond any run", "[sphFoam][log]")
+{
+    CHECK(sph::durationText(3725.9) == "01:02:05");
+    CHECK(sph::durationText(-4.0) == "00:00:00");
+    CHECK(sph::durationText(std::numeric_limits<double>::infinity()) == "--:--:--");   // no progress yet
+    CHECK(sph::durationText(std::numeric_limits<double>::quiet_NaN()) == "--:--:--");
+    CHECK(sph::durationText(1e300) == "--:--:--");   // a long cast to long was undefined
+}
 
 TEST_CASE("sphFoam writes the time folders, the .pvd and the End line", "[sphFoam]")
 {

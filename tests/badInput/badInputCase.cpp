@@ -30,11 +30,14 @@ struct Outcome {
     std::string stderrLine; // with "<case>" for the case folder
 };
 
+// The case folder as "<case>", and a temporary's process id ("<file>.<pid>.tmp") as "<pid>", so
+// that the messages are the same in every run.
 std::string withCasePlaceholder(std::string text, const std::string& casePath)
 {
     for (std::size_t at; (at = text.find(casePath)) != std::string::npos;)
         text.replace(at, casePath.size(), "<case>");
-    return text;
+    static const std::regex temporary(R"(\.[0-9]+\.tmp\b)");
+    return std::regex_replace(text, temporary, ".<pid>.tmp");
 }
 
 Outcome runRow(const Row& row, const fs::path& basesDir)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# sphFoam out of memory: a 900 000-particle tank under a 300 MB address-space limit stops with one
-# line that says so (not "std::bad_alloc"), exit code 1, and leaves 0/ as it was.
+# sphFoam out of memory: a 900 000-particle tank under a 300 MB address-space limit is refused before
+# it allocates, with one line naming the file, the count and the sizes (not "std::bad_alloc"), exit
+# code 1, and 0/ left as it was.
 # usage: outOfMemory.sh BIN TUTORIALS WORK
 set -euo pipefail
 bin=$1 tutorials=$2 work=$3
@@ -14,7 +15,8 @@ code=$?
 set -e
 cat "$c/log.sphFoam"
 [ "$code" = 1 ] || { echo "FAIL: exit code $code, expected 1" >&2; exit 1; }
-grep -q '^sphFoam: error: out of memory: ' "$c/log.sphFoam" || { echo "FAIL: no out-of-memory line" >&2; exit 1; }
+grep -Eq '^sphFoam: error: 0/particles\.h5: [0-9]+ particles need about [0-9.e+]+ GiB to run \(h/dx [0-9.]+\), more than the [0-9.e+-]+ GiB this process may take \(MemAvailable in /proc/meminfo, or ulimit -v when lower\)' "$c/log.sphFoam" \
+    || { echo "FAIL: no out-of-memory line" >&2; exit 1; }
 [ "$(grep -c 'error' "$c/log.sphFoam")" = 1 ] || { echo "FAIL: more than one error line" >&2; exit 1; }
 [ "$(md5sum "$c/0/particles.h5")" = "$before" ] || { echo "FAIL: 0/particles.h5 changed" >&2; exit 1; }
 rm -rf "$c"

@@ -1,5 +1,6 @@
 // writeExtraDataset: adding and replacing optional datasets, refusing required ones, and
 // never damaging the original file.
+#include "io/atomicFile.hpp"
 #include "io/particleFile.hpp"
 #include "ioTestSupport.hpp"
 
@@ -105,7 +106,7 @@ TEST_CASE("writeExtraDataset refuses required datasets and bad sizes, leaving th
     CHECK_FALSE(hasTemporaries(dir));
 
     // A failure after the checks (here: the temporary cannot be made) leaves the file too.
-    std::filesystem::create_directories(dir / "particles.h5.tmp" / "keep");
+    std::filesystem::create_directories(sph::io::temporaryPath(file) / "keep");
     CHECK_THROWS_WITH(writeExtraDataset(file, "vorticity", std::vector<double>(5, 0.0), 1),
                       Catch::StartsWith(file.string() + ": "));
     CHECK((contents(file) == before)); // not decomposed: binary

@@ -1,5 +1,6 @@
 // HDF5 particle files: exact round trip in 2D and 3D, the on-disk layout as seen through the
 // HDF5 C API (types, shapes, attributes), atomic write, listDatasets.
+#include "io/atomicFile.hpp"
 #include "io/particleFile.hpp"
 #include "ioTestSupport.hpp"
 
@@ -7,6 +8,10 @@
 
 #include <catch2/catch.hpp>
 #include <hdf5.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
 
 using namespace sph;
 using namespace sph::io;
@@ -164,6 +169,27 @@ TEST_CASE("writing replaces an existing particle file and leaves no temporary", 
     CHECK_FALSE(hasTemporaries(dir));
     StateInfo info;
     CHECK(readParticleFile<2>(file, info).size() == 3);
+}
+
+TEST_CASE("a temporary is named for its process: a dead writer's is removed, a live one's kept", "[io][hdf5]")
+{
+    const auto dir = scratchDir("temporaries");
+    const auto file = dir / "particles.h5";
+    const std::string mine = temporaryPath(file).filename().string();
+    CHECK(mine == "particles.h5." + std::to_string(::getpid()) + ".tmp");
+    const pid_t child = ::fork();   // a process that has ended: its pid runs nothing
+    if (child == 0) ::_exit(0);
+    REQUIRE(child > 0);
+    ::waitpid(child, nullptr, 0);
+    const auto dead = dir / ("particles.h5." + std::to_string(child) + ".tmp");
+    const auto live = dir / ("particles.h5." + std::to_string(::getppid()) + ".tmp");   // the test's parent
+    const auto other = dir / "particles.h5.vtp.tmp";   // not a temporary of particles.h5
+    for (const auto& p : {dead, live, other}) std::ofstream(p) << "x";
+    writeParticleFile(file, sampleParticles<2>(3), StateInfo{});
+    CHECK_FALSE(std::filesystem::exists(dead));
+    CHECK(std::filesystem::exists(live));
+    CHECK(std::filesystem::exists(other));
+    CHECK_FALSE(std::filesystem::exists(temporaryPath(file)));
 }
 
 TEST_CASE("inconsistent particle sets are refused and leave the old file", "[io][hdf5]")

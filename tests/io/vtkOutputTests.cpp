@@ -1,5 +1,7 @@
 // .vtp read back with vtkXMLPolyDataReader (points, VERTEX cells, arrays, TimeValue) and the
 // .pvd collection checked as text.
+#include "io/atomicFile.hpp"
+#include "io/timeFolderWriter.hpp"
 #include "io/vtkOutput.hpp"
 #include "ioTestSupport.hpp"
 
@@ -153,7 +155,7 @@ TEST_CASE(".vtp errors name the file and leave no temporary", "[io][vtk]")
 
     // A directory in the way of the temporary: VTK itself fails, reported in one line.
     const auto blocked = scratchDir("vtpBlocked") / "particles.vtp";
-    std::filesystem::create_directories(blocked.string() + ".tmp/keep");
+    std::filesystem::create_directories(sph::io::temporaryPath(blocked) / "keep");
     CHECK_THROWS_WITH(writeParticlesVtp(blocked, sampleParticles<2>(3), 0.0),
                       Catch::StartsWith(blocked.string() + ": cannot write VTK file") &&
                           !Catch::Contains("\n"));
@@ -191,4 +193,24 @@ TEST_CASE(".pvd lists the entries in time order with round-trip times", "[io][vt
 
     writePvd(file, {});
     CHECK(contents(file).find("<DataSet") == std::string::npos);
+}
+
+TEST_CASE("the case's .pvd lists each folder at the time its particles.h5 stores", "[io][vtk]")
+{
+    const auto dir = scratchDir("pvdStored") / "tank";
+    std::filesystem::create_directories(dir);
+    const sph::CaseDirectory caseDir(dir);
+    StateInfo info;
+    for (double t : {0.1, 0.2}) {
+        info.time = t;
+        writeTimeFolder<2>(caseDir, sampleParticles<2>(3), info, true);
+    }
+    std::filesystem::copy(dir / "0.1", dir / "0.3");   // named 0.3, stores 0.1
+    refreshPvd(caseDir);
+    const std::string text = contents(caseDir.pvdFile());
+    CHECK(text.find(R"(timestep="0.1" group="" part="0" file="0.3/particles.vtp")") != std::string::npos);
+    CHECK(text.find(R"(timestep="0.3")") == std::string::npos);
+    CHECK(text.find(R"(timestep="0.2" group="" part="0" file="0.2/particles.vtp")") != std::string::npos);
+    CHECK(storedTime(sph::TimeFolder{0.3, "0.3", dir / "0.3"}) == 0.1);
+    CHECK(storedTime(sph::TimeFolder{0.4, "0.4", dir / "0.4"}) == 0.4);   // no file: the name's time
 }

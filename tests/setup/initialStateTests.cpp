@@ -159,7 +159,7 @@ TEST_CASE("the estimate from the dictionaries bounds the set-up, and absurd size
     REQUIRE_THROWS_WITH(sph::refuseOversizedSetup(e, "system/caseSetupDict", 100.0, 1e12),
                         Catch::Contains("more than -maxParticles 100;"));
     REQUIRE_THROWS_WITH(sph::refuseOversizedSetup(e, "system/caseSetupDict", 0.0, 1000.0),
-                        Catch::Contains("of memory available (MemAvailable in /proc/meminfo)"));
+                        Catch::Contains("of memory available (MemAvailable in /proc/meminfo, or ulimit -v when lower)"));
     CHECK(sph::availableMemoryBytes() > 0.0);
 
     // A tiny dx is a finite, huge estimate (no integer conversion), and the lattice itself refuses it.

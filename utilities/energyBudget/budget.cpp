@@ -145,8 +145,15 @@ void printSummary(std::ostream& os, const std::string& caseName, const Budget& b
     // A last period that the run ends less than 1 % of T short of (an endTime rounded to the
     // digits one types: 25 T = 3.84025 s run to 3.84 s) is reported up to the last time.
     const double periods = (b.time[last] - b.time.front()) / T;
-    const int cycles = static_cast<int>(std::floor(periods + shortLastPeriod));
-    if (cycles < 1) return;
+    const double whole = std::floor(periods + shortLastPeriod);
+    constexpr double maxCycles = 100000;   // a table longer than any run's (and an int holds it)
+    if (!(whole >= 1.0)) return;
+    if (!(whole <= maxCycles)) {
+        os << "  per heave period: " << whole << " periods of T = " << T
+           << " s, more than the table shows (100000); check the frequency in constant/motionProperties\n";
+        return;
+    }
+    const int cycles = static_cast<int>(whole);
     os << "  per heave period T = " << T << " s (increments /dE):\n";
     std::snprintf(line, sizeof line, "    %5s %10s %10s %10s %10s %10s %10s %10s\n", "cycle", "t_end", "WNF", "QV",
                   "Qomega", "EFS", "QN", "Qtotal");

@@ -9,6 +9,8 @@
 #include "application/postProcessCase.hpp"
 #include "case/applicationMain.hpp"
 #include "case/commandLine.hpp"
+#include "case/timeFolderLock.hpp"
+#include "core/error.hpp"
 #include "io/particleFile.hpp"
 #include "io/surfaceOutput.hpp"
 #include "io/timeFolderWriter.hpp"
@@ -30,6 +32,7 @@ constexpr double gridSpacingOverDx = 0.5;  // contour grid spacing dx/2
 
 template <int D> void processTime(const sph::PostProcessCase& pc, const sph::TimeFolder& t, bool vtk, bool& newVtp)
 {
+    const sph::TimeFolderLock lock(t.path);   // another utility on this time finishes first
     const fs::path file = t.path / "particles.h5";
     sph::StateInfo info;
     sph::ParticleSet<D> particles = sph::io::readParticleFile<D>(file, info);
@@ -66,7 +69,12 @@ template <int D> void processTime(const sph::PostProcessCase& pc, const sph::Tim
     // fluid's (the dry inner faces and the outside of the walls) are then removed.
     const double dx = info.dx;
     const bool walls = particles.count(sph::Kind::wall) > 0;
-    sph::ScalarGrid<D> grid = sph::gridAroundFluid<D>(f, gridSpacingOverDx * dx, sorted.kernel.support());
+    sph::ScalarGrid<D> grid;
+    try {
+        grid = sph::gridAroundFluid<D>(f, gridSpacingOverDx * dx, sorted.kernel.support());
+    } catch (const sph::Error& e) {
+        throw sph::Error(file.string() + " (time " + t.name + "): " + e.what());
+    }
     sph::sampleColour<D>(f, sorted.set.position, sorted.cells, sorted.kernel, grid, walls);
     const sph::SurfaceMesh<D> contour = sph::io::contourGrid<D>(grid, colourLevel);
     const sph::SurfaceMesh<D> free = sph::keepCells<D>(contour, [&](const sph::Vec<D>& x) {
@@ -101,7 +109,7 @@ void writeSeries(const sph::PostProcessCase& pc, const std::string& name)
 {
     std::vector<sph::io::PvdEntry> entries;
     for (const sph::TimeFolder& f : sph::listTimeFolders(pc.caseDir.root()))
-        if (fs::exists(f.path / (name + ".vtp"))) entries.push_back({f.time, f.name + "/" + name + ".vtp"});
+        if (fs::exists(f.path / (name + ".vtp"))) entries.push_back({sph::io::storedTime(f), f.name + "/" + name + ".vtp"});
     sph::io::writePvd(pc.caseDir.root() / (name + ".pvd"), entries);
 }
 

@@ -7,6 +7,7 @@
 #include "application/postProcessCase.hpp"
 #include "case/applicationMain.hpp"
 #include "case/commandLine.hpp"
+#include "case/timeFolderLock.hpp"
 #include "io/particleFile.hpp"
 #include "io/timeFolderWriter.hpp"
 #include "io/vtkOutput.hpp"
@@ -24,6 +25,7 @@ namespace fs = std::filesystem;
 template <int D> void processTime(const sph::PostProcessCase& pc, const sph::TimeFolder& t, bool vtk, bool& newVtp)
 {
     constexpr int c = sph::vorticityComponents<D>;
+    const sph::TimeFolderLock lock(t.path);   // another utility on this time finishes first
     const fs::path file = t.path / "particles.h5";
     sph::StateInfo info;
     sph::ParticleSet<D> particles = sph::io::readParticleFile<D>(file, info);
