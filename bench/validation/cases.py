@@ -92,7 +92,8 @@ def tg_errors(d, t, Re=100.0, U=1.0):
 
 def taylorGreen():
     res = resolutions("taylorGreen", [50, 100])
-    rows, hist, pts, err = [], {}, {}, {}
+    shown = 100 if 100 in res else res[-1]   # the resolution of the particle picture
+    rows, hist, pts, err, snaps = [], {}, {}, {}, {}
     for model in MODELS:
         for n in res:
             i = info("taylorGreen", model, n)
@@ -100,7 +101,10 @@ def taylorGreen():
                 rows.append([model, "%d^2" % n, "", "", base.not_done(i), "", "", "", "", ""])
                 continue
             t, folder = last_folder(i["case"])
-            l1, l2, vmax, ve = tg_errors(fluid(sphCase.read_particles(folder)), t)
+            d = fluid(sphCase.read_particles(folder))
+            l1, l2, vmax, ve = tg_errors(d, t)
+            if n == shown:
+                snaps[model] = (t, d)
             err[(model, n)] = (l1, l2, abs(vmax / ve - 1))
             hist[(model, n)] = [(tt, tg_errors(fluid(sphCase.read_particles(f)), tt)) for tt, f in
                                 sphCase.time_folders(i["case"])]
@@ -149,6 +153,27 @@ def taylorGreen():
     fig.tight_layout()
     path = figure("taylorGreen", "taylorGreen.png")
     save(fig, path, dpi=100)
+    if snaps:
+        tg_particles(snaps, shown)
+
+
+def tg_particles(snaps, n):
+    """The particles at the last time, coloured by the error of their speed, one panel per model."""
+    models = [m for m in MODELS if m in snaps]
+    fig, axs = plt.subplots(1, len(models), figsize=(2.9 * len(models), 3.3), squeeze=False)
+    for ax, model in zip(axs[0], models):
+        t, d = snaps[model]
+        x, y = d["position"][:, 0], d["position"][:, 1]
+        e = math.exp(-8 * math.pi ** 2 / 100.0 * t)
+        exact = e * np.hypot(np.cos(2 * math.pi * x) * np.sin(2 * math.pi * y),
+                             np.sin(2 * math.pi * x) * np.cos(2 * math.pi * y))
+        err = (np.hypot(d["velocity"][:, 0], d["velocity"][:, 1]) - exact) / e
+        sc = ax.scatter(x, y, c=err, s=(160.0 / n) ** 2, cmap="coolwarm", vmin=-0.1, vmax=0.1, linewidths=0)
+        ax.set_title("%s, t = %g" % (model, t), fontsize=8)
+        ax.set_aspect("equal"); ax.set_xlim(0, 1); ax.set_ylim(0, 1)
+        ax.set_xticks([]); ax.set_yticks([])
+    fig.colorbar(sc, ax=axs[0].tolist(), shrink=0.8, label="(|v| - |v exact|) / max |v exact|")
+    save(fig, figure("taylorGreen", "taylorGreen_particles.png"), dpi=90)
 
 
 # ------------------------------------------------------------------------------------ geometry tools
