@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""Convergence of the heave budget with resolution, per model, from summarise.py --csv rows.
+"""Convergence of the heave budget with resolution, per model, from summarise.py --csv rows or
+from the study.csv of tutorials/heaveSloshing2D/Allstudy (its 2D rows; each model there runs at the
+CFL of its closure, so a model is one series whatever its CFL).
 
     etc/python bench/sloshing/plotConvergence.py OUT.png CSV [CSV ...]
 
@@ -27,17 +29,28 @@ import compactPng  # noqa: E402
 if len(sys.argv) < 3:
     sys.exit(__doc__)
 out = pathlib.Path(sys.argv[1])
+
+
+def fromStudy(row):
+    """An Allstudy study.csv row in summarise.py's names (None for a 3D row)."""
+    if row["case"] != "2D":
+        return None
+    return dict(row, tutorial="heaveSloshing2D", endTime=row["t end [s]"], wallTime=row["wall time [s]"])
+
+
 rows = {}
 endTime = None
 for name in sys.argv[2:]:
     with open(name, newline="") as f:
         for row in csv.DictReader(f):
-            if row["tutorial"] != "heaveSloshing2D":
+            study = "case" in row
+            row = fromStudy(row) if study else row
+            if row is None or row["tutorial"] != "heaveSloshing2D":
                 continue
             endTime = endTime or row["endTime"]
-            if row["endTime"] == endTime:
+            if float(row["endTime"]) == float(endTime):
                 cfl = row.get("cfl") or "1"
-                series = row["model"] if cfl in ("1", "1.0") else f"{row['model']}, CFL {cfl}"
+                series = row["model"] if study or cfl in ("1", "1.0") else f"{row['model']}, CFL {cfl}"
                 rows[(series, float(row["N"]))] = row
 if not rows:
     sys.exit(f"no 2D rows in {' '.join(sys.argv[2:])}")

@@ -11,7 +11,7 @@ Qomega - Qomega_wall, over dE, and the wall part's share; then the LES eddy visc
 QV_eddy and Qomega_eddy ("-" for logs before commit 8b4d85b, or without LES).
 
 With --csv the rows are comma-separated values with the header CSV_COLUMNS, one per finished run,
-the format of docs/results/heaveSloshing/convergence.csv (bench/sloshing/plotConvergence.py draws it). Its cfl
+the format bench/sloshing/plotConvergence.py draws (as it draws the study.csv of Allstudy). Its cfl
 column is the Courant number the log's start line names; the log of an older build (its start line
 ends at writeInterval) gets the --cfl value, or else the case's system/controlDict one.
 
