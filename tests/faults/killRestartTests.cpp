@@ -71,11 +71,15 @@ TEST_CASE(
                         killed.parent_path() / "log.stdout", killed.parent_path() / "log.stderr");
         const double delay = startPart(random) * startSeconds + runPart(random);
         std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-        const bool reachedEnd = run.finished();
+        bool reachedEnd = run.finished();
         if (!reachedEnd) {
             run.signal(SIGKILL);
-            REQUIRE(run.wait() == 128 + SIGKILL);
-            ++kills;
+            const int code = run.wait();
+            reachedEnd = code == 0;   // it reached endTime between the look and the signal
+            if (!reachedEnd) {
+                REQUIRE(code == 128 + SIGKILL);
+                ++kills;
+            }
         }
         INFO("attempt " << attempt << ", after " << delay << " s, started from " << latest);
         checkStart(readText(killed.parent_path() / "log.stdout"), latest);
