@@ -67,7 +67,9 @@ double solverBytesPerParticle(int dimension)
 
 double runBytesPerParticle(int dimension, double hdx)
 {
-    constexpr double bytesPerNeighbour = 9.0;
+    // Fitted below the measured maximum resident set (a dam break at h/dx 1.41 and 2 in 2D, 1.5
+    // and 2 in 3D): the estimate stays under what a run takes, so it refuses only the impossible.
+    const double bytesPerNeighbour = dimension == 2 ? 9.0 : 0.5;
     constexpr double pi = 3.14159265358979323846;
     const double reach = 2.0 * hdx;   // the support radius 2h in dx
     const double neighbours = dimension == 2 ? pi * reach * reach : 4.0 / 3.0 * pi * reach * reach * reach;

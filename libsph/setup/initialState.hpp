@@ -34,9 +34,9 @@ template <int D> [[nodiscard]] int wallLayers(const SetupSettings<D>& setup, dou
 // per-particle work fields): the memory estimate of SetupSummary.
 [[nodiscard]] double solverBytesPerParticle(int dimension);
 
-// A run's bytes per particle with h = hdx dx: solverBytesPerParticle plus the neighbour lists,
-// about 9 bytes per neighbour within the support 2h (pi (2 hdx)^2 of them in 2D, 4/3 pi (2 hdx)^3
-// in 3D); docs/results/performance.md has the measured memory it is checked against.
+// A run's bytes per particle with h = hdx dx, a lower estimate: solverBytesPerParticle plus the
+// neighbour lists, 9 bytes per neighbour within the support 2h in 2D (pi (2 hdx)^2 of them), 0.5 in
+// 3D (4/3 pi (2 hdx)^3); docs/robustness.md has the measured memory it stays below.
 [[nodiscard]] double runBytesPerParticle(int dimension, double hdx);
 
 // The particles a set-up would make, from the dictionaries alone (nothing is allocated): the wall

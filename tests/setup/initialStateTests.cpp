@@ -162,6 +162,15 @@ TEST_CASE("the estimate from the dictionaries bounds the set-up, and absurd size
                         Catch::Contains("of memory available (MemAvailable in /proc/meminfo, or ulimit -v when lower)"));
     CHECK(sph::availableMemoryBytes() > 0.0);
 
+    // sphFoam's estimate stays below the measured memory of a run (docs/robustness.md), so it
+    // refuses only what cannot fit: 2D 774 / 541 B at h/dx 2 / 1.41, 3D 1 543 / 1 455 B at 2 / 1.5.
+    CHECK(sph::runBytesPerParticle(2, 2.0) == Approx(756.4).epsilon(1e-3));
+    CHECK(sph::runBytesPerParticle(2, 2.0) < 774.0);
+    CHECK(sph::runBytesPerParticle(2, std::sqrt(2.0)) < 541.0);
+    CHECK(sph::runBytesPerParticle(3, 2.0) < 1543.0);
+    CHECK(sph::runBytesPerParticle(3, 1.5) < 1455.0);
+    CHECK(sph::runBytesPerParticle(3, 2.0) > sph::runBytesPerParticle(3, 1.5));
+
     // A tiny dx is a finite, huge estimate (no integer conversion), and the lattice itself refuses it.
     auto tiny = setup;
     tiny.dx = 1e-100;
