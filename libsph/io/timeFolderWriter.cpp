@@ -39,13 +39,16 @@ double storedTime(const TimeFolder& folder)
     }
 }
 
-void refreshPvd(const CaseDirectory& caseDir)
+void refreshSeries(const CaseDirectory& caseDir, const fs::path& pvdFile, const std::string& name)
 {
+    const std::string vtp = name + ".vtp";
     std::vector<PvdEntry> entries;
     for (const TimeFolder& f : listTimeFolders(caseDir.root()))
-        if (fs::exists(f.path / "particles.vtp")) entries.push_back({storedTime(f), f.name + "/particles.vtp"});
-    writePvd(caseDir.pvdFile(), entries);
+        if (fs::exists(f.path / vtp)) entries.push_back({storedTime(f), f.name + "/" + vtp});
+    writePvd(pvdFile, entries);
 }
+
+void refreshPvd(const CaseDirectory& caseDir) { refreshSeries(caseDir, caseDir.pvdFile(), "particles"); }
 
 template void writeTimeFolder<2>(const CaseDirectory&, const ParticleSet<2>&, const StateInfo&, bool);
 template void writeTimeFolder<3>(const CaseDirectory&, const ParticleSet<3>&, const StateInfo&, bool);

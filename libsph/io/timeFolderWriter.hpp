@@ -6,13 +6,19 @@
 #include "case/timeFolders.hpp"
 #include "core/particleSet.hpp"
 
+#include <filesystem>
+#include <string>
+
 namespace sph::io {
 
 template <int D>
 void writeTimeFolder(const CaseDirectory& caseDir, const ParticleSet<D>& particles, const StateInfo& info, bool vtk);
 
-// Rewrites <case>.pvd from the time folders that hold a particles.vtp (unchanged: not rewritten),
-// each at the time its particles.h5 stores.
+// Rewrites `pvdFile` from the time folders of the case that hold `<name>.vtp` (unchanged: not
+// rewritten), each at the time its particles.h5 stores.
+void refreshSeries(const CaseDirectory& caseDir, const std::filesystem::path& pvdFile, const std::string& name);
+
+// refreshSeries of the particles: <case>.pvd over <time>/particles.vtp.
 void refreshPvd(const CaseDirectory& caseDir);
 
 // The time <folder>/particles.h5 stores; the time of the folder's name when the file cannot be

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <string>
 
 namespace sph {
 
@@ -29,12 +30,13 @@ template <int D> ScalarGrid<D> gridAroundFluid(const StageFields<D>& f, double s
     grid.origin = lo - Vec<D>::Constant(margin);
     // Counted in doubles first: a particle far from the rest (a run that blew up) or a tiny
     // spacing would overflow an int, and such a grid would not fit in memory anyway.
+    if (!(spacing > 0.0)) throw Error("colour grid: the spacing must be positive, got " + std::to_string(spacing));
     constexpr double maxNodes = 1e9;
     double nodes = 1.0;
     for (int a = 0; a < D; ++a) {
         const double count = std::ceil((hi[a] - lo[a] + 2.0 * margin) / spacing - 1e-9) + 1.0;
         nodes *= count;
-        if (!(spacing > 0.0) || !std::isfinite(count) || !(nodes <= maxNodes)) {
+        if (!std::isfinite(count) || !(nodes <= maxNodes)) {
             std::ostringstream what;
             what << std::setprecision(6) << "colour grid: the fluid spans " << hi[a] - lo[a] << " m along "
                  << "xyz"[a] << " (from " << lo[a] << " to " << hi[a] << "), more than 1e9 grid nodes at spacing "

@@ -104,15 +104,6 @@ template <int D> void processTime(const sph::PostProcessCase& pc, const sph::Tim
     std::fflush(stdout);
 }
 
-// <case>/<name>.pvd over every time folder holding <time>/<name>.vtp.
-void writeSeries(const sph::PostProcessCase& pc, const std::string& name)
-{
-    std::vector<sph::io::PvdEntry> entries;
-    for (const sph::TimeFolder& f : sph::listTimeFolders(pc.caseDir.root()))
-        if (fs::exists(f.path / (name + ".vtp"))) entries.push_back({sph::io::storedTime(f), f.name + "/" + name + ".vtp"});
-    sph::io::writePvd(pc.caseDir.root() / (name + ".pvd"), entries);
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -135,8 +126,8 @@ int main(int argc, char** argv)
             if (pc.dimension == 2) processTime<2>(pc, t, !cl.noVTK(), newVtp);
             else processTime<3>(pc, t, !cl.noVTK(), newVtp);
         }
-        writeSeries(pc, "freeSurface");
-        writeSeries(pc, "freeSurfaceParticles");
+        for (const char* series : {"freeSurface", "freeSurfaceParticles"})
+            sph::io::refreshSeries(pc.caseDir, pc.caseDir.root() / (std::string(series) + ".pvd"), series);
         if (newVtp) sph::io::refreshPvd(pc.caseDir);
         return 0;
     });
