@@ -5,6 +5,7 @@
 #
 #   bench/profile/breakdown.sh dambreak [model] [hdx]   the anchor (dx 0.01, 20 k fluid), 4 steps
 #   bench/profile/breakdown.sh heave [model] [N]        tutorials/heaveSloshing2D, energy object on
+#                                                       (ENERGY=0: off, `enabled false`)
 #
 # Defaults: deltaStarSPH, hdx 2 / N 25. SPH_BIN: another build's bin folder.
 set -euo pipefail
@@ -32,7 +33,11 @@ case "$kind" in
         # about 4 steps at cfl 0.5 (dt ~ 0.5 h / (c0 + u), c0 = 10 x the wave speed of the case)
         endTime=$(awk -v dx="$dx" 'BEGIN { printf "%.10g", 4 * 0.5 * 2 * dx / 35 }')
         args=(-set endTime="$endTime")
-        label="heave tank, N $N"
+        label="heave tank, N $N, energy object on"
+        if [ "${ENERGY:-1}" = 0 ]; then
+            args+=(-set functions.energy.enabled=false)
+            label="heave tank, N $N, energy object off"
+        fi
         ;;
     *) echo "usage: $0 dambreak|heave [model] [hdx|N]" >&2; exit 1 ;;
 esac
@@ -58,7 +63,7 @@ awk -v norm="$((steps * 4 * fluid))" '
         else if (line ~ /sph::computeRenormalisedFields</) add("renormalisation, density and velocity gradients", v)
         else if (line ~ /sph::detectFreeSurface</) add("free-surface detection", v)
         else if (line ~ /sph::computeShiftingVelocity</) add("shifting velocity", v)
-        else if (line ~ /::rates\(sph::StageFields<2>/) add("pair loop of the model terms (rates)", v)
+        else if (line ~ /::rates(WithParts)?\(sph::StageFields<2>/) add("pair loop of the model terms (with an energy object: and each part)", v)
         else if (line ~ /sph::fillWalls</) add("wall filling", v)
         else if (line ~ /sph::Energy<2>::(stage|execute)\(/) add("energy object (stage powers, execute)", v)
     }

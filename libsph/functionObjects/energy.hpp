@@ -64,6 +64,7 @@ public:
     void execute(const SolverView<D>& view) override;
     [[nodiscard]] StageObserver<D>* stageObserver() override { return this; }
     void stage(const StageState<D>& state) override;
+    [[nodiscard]] bool wantsPartRates() const override { return true; }
 
     [[nodiscard]] const EnergyIntegrals& integrals() const { return total_; }
 

@@ -55,12 +55,13 @@ template <int D> StagePowers EnergyPowers<D>::compute(const StageState<D>& s)
     const ParticleSet<D>& set = *s.particles;
     const FluidProperties<D>& fluid = *s.fluid;
     if (parts_.empty()) parts_ = s.model->energyParts();
-    s.model->partRates(f, set.position, *s.cells, *s.kernel, rates_);
+    if (!s.partRates) s.model->partRates(f, set.position, *s.cells, *s.kernel, rates_);
+    const std::vector<Rates<D>>& rates = s.partRates ? *s.partRates : rates_;
 
     StagePowers p;
     p.parts.resize(parts_.size());
     for (std::size_t k = 0; k < parts_.size(); ++k) {
-        p.parts[k] = partPower<D>(f, set.mass, rates_[k]);
+        p.parts[k] = partPower<D>(f, set.mass, rates[k]);
         if (parts_[k].role == EnergyRole::viscous) p.viscous += p.parts[k];
         if (parts_[k].role == EnergyRole::exchange) p.wall += p.parts[k];
     }

@@ -1,5 +1,6 @@
 // The `functions` sub-dictionary of system/controlDict -> function objects, one per entry,
-// named by its key; the type is checked first, then the keys the type knows.
+// named by its key; the type is checked first, then the keys the type knows. `enabled false;` (as in
+// OpenFOAM) leaves an entry out.
 #include "case/caseDirectory.hpp"
 #include "dictionary/dictionary.hpp"
 #include "functionObjects/conservation.hpp"
@@ -20,6 +21,7 @@ std::vector<std::unique_ptr<FunctionObject<D>>> makeFunctionObjects(const Dictio
     for (const std::string& name : functions.keys()) {
         const Dictionary& d = functions.subDict(name);   // an error unless `name { ... }`
         const std::string type = d.getChoice("type", {"probes", "conservation", "energy", "front"}, "function object type");
+        if (!d.getOrDefault<bool>("enabled", true)) continue;
         if (type == "probes") {
             objects.push_back(std::make_unique<Probes<D>>(name, d, caseDir, startTime));
         } else if (type == "conservation") {

@@ -17,7 +17,7 @@ bool SampleSchedule::due(double time)
 
 const Dictionary& checkFunctionObjectKeys(const Dictionary& dict, const std::vector<std::string>& ownKeys)
 {
-    std::vector<std::string> known{"type", "writeInterval"};
+    std::vector<std::string> known{"type", "enabled", "writeInterval"};
     known.insert(known.end(), ownKeys.begin(), ownKeys.end());
     dict.checkKnownKeys(known);
     return dict;

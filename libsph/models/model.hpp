@@ -36,6 +36,11 @@ public:
     // particles only, from one neighbour pass with the same stage fields as rates().
     virtual void partRates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                            const WendlandC2<D>& kernel, std::vector<Rates<D>>& out) const = 0;
+    // rates() and partRates() from one neighbour pass, each bit for bit as on its own (the
+    // solver's stage when an observer wants the parts: the energy budget does not walk again).
+    virtual void ratesWithParts(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
+                                const CellList<D>& cells, const WendlandC2<D>& kernel, Rates<D>& out,
+                                std::vector<Rates<D>>& parts) const = 0;
 
     // The constants of the per-particle pre-passes the model's needs ask for.
     struct Constants {
@@ -88,6 +93,16 @@ public:
             if (r.dudt.size() != f.size) r.resize(f.size);
         foldPairs<D, true>(parts_, f, positions, cells, kernel, out.data(),
                            std::make_index_sequence<std::tuple_size_v<Parts>>{});
+    }
+
+    void ratesWithParts(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
+                        const WendlandC2<D>& kernel, Rates<D>& out, std::vector<Rates<D>>& parts) const override
+    {
+        parts.resize(std::tuple_size_v<Parts>);
+        for (Rates<D>& r : parts)
+            if (r.dudt.size() != f.size) r.resize(f.size);
+        foldPairsWithParts<D>(terms_, parts_, f, positions, cells, kernel, out, parts.data(),
+                              std::index_sequence_for<Terms...>{});
     }
 
 private:

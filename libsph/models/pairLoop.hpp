@@ -49,4 +49,92 @@ void foldPairs(const std::tuple<Terms...>& terms, const StageFields<D>& f, const
     }
 }
 
+// The energy parts of Term (a tuple of terms) and whether they are other terms than Term itself.
+template <class Term> using PartsOf = decltype(energyPartsOf(std::declval<const Term&>()));
+template <class Term> inline constexpr bool splitsIntoParts = requires(const Term& t) { t.energyParts(); };
+template <class... P> constexpr Needs needsOfTuple(const std::tuple<P...>*) { return (Needs::none | ... | P::needs); }
+template <class Tuple> struct SumsOfTuple;
+template <class... P> struct SumsOfTuple<std::tuple<P...>> {
+    using type = std::tuple<typename P::Sum...>;
+};
+
+// Index of the first energy part of the I-th term among the parts of all terms.
+template <class... Terms> constexpr std::size_t firstPartOf(std::size_t term)
+{
+    constexpr std::array<std::size_t, sizeof...(Terms)> counts{std::tuple_size_v<PartsOf<Terms>>...};
+    std::size_t first = 0;
+    for (std::size_t k = 0; k < term; ++k) first += counts[k];
+    return first;
+}
+
+template <int D, std::size_t First, class Parts, class Sums, std::size_t... K>
+void pairOfParts(const Parts& parts, const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sums& sums,
+                 std::index_sequence<K...>)
+{
+    (std::get<First + K>(parts).pair(f, i, g, std::get<First + K>(sums)), ...);
+}
+
+template <int D, std::size_t First, class Parts, class Sums, std::size_t... K>
+void finishParts(const Parts& parts, const StageFields<D>& f, std::size_t i, const Sums& sums, Rates<D>* out,
+                 std::index_sequence<K...>)
+{
+    ((out[First + K].dudt[i].setZero(), out[First + K].drhodt[i] = 0.0), ...);
+    (std::get<First + K>(parts).finish(f, i, std::get<First + K>(sums), out[First + K]), ...);
+}
+
+// One neighbour walk giving the model's rates (`out`, bit for bit those of foldPairs) and each
+// energy part's rates (`partOut[k]` for the k-th element of `parts`, the terms' energyPartsOf
+// concatenated, bit for bit those of foldPairs<PerTerm> over `parts`). A term that is its own part
+// is summed once and finished into both; a split term's parts are summed beside it.
+template <int D, class... Terms, class Parts, std::size_t... I>
+void foldPairsWithParts(const std::tuple<Terms...>& terms, const Parts& parts, const StageFields<D>& f,
+                        const std::vector<Vec<D>>& positions, const CellList<D>& cells, const WendlandC2<D>& kernel,
+                        Rates<D>& out, Rates<D>* partOut, std::index_sequence<I...>)
+{
+    constexpr Needs needs = (Needs::none | ... | Terms::needs) | needsOfTuple(static_cast<const Parts*>(nullptr));
+    constexpr bool wantsKernelValue = has(needs, Needs::kernelValue);
+    constexpr bool wantsInverseDistance = has(needs, Needs::inverseDistance);
+    const auto n = static_cast<std::ptrdiff_t>(f.size);
+    const double support2 = kernel.supportSquared();
+    const double eta2 = pairEta2OverH2 * kernel.h() * kernel.h();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        if (f.kind[i] != Kind::fluid) continue;
+        std::tuple<typename Terms::Sum...> sums{};
+        typename SumsOfTuple<Parts>::type partSums{};   // used by the split terms' parts only
+        cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
+            if (r2 >= support2 || j == i) return;
+            const double r = std::sqrt(r2);
+            PairGeometry<D> g{j, rij, r2, kernel.gradientFactor(r) * rij, 0.0, 0.0};
+            if constexpr (wantsKernelValue) g.w = kernel.value(r);
+            if constexpr (wantsInverseDistance) g.invR2 = 1.0 / (r2 + eta2);
+            (std::get<I>(terms).pair(f, i, g, std::get<I>(sums)), ...);
+            (
+                [&] {
+                    if constexpr (splitsIntoParts<Terms>)
+                        pairOfParts<D, firstPartOf<Terms...>(I)>(
+                            parts, f, i, g, partSums, std::make_index_sequence<std::tuple_size_v<PartsOf<Terms>>>{});
+                }(),
+                ...);
+        });
+        out.dudt[i].setZero();
+        out.drhodt[i] = 0.0;
+        (std::get<I>(terms).finish(f, i, std::get<I>(sums), out), ...);
+        (
+            [&] {
+                constexpr std::size_t first = firstPartOf<Terms...>(I);
+                if constexpr (splitsIntoParts<Terms>) {
+                    finishParts<D, first>(parts, f, i, partSums, partOut,
+                                          std::make_index_sequence<std::tuple_size_v<PartsOf<Terms>>>{});
+                } else {
+                    partOut[first].dudt[i].setZero();
+                    partOut[first].drhodt[i] = 0.0;
+                    std::get<I>(terms).finish(f, i, std::get<I>(sums), partOut[first]);
+                }
+            }(),
+            ...);
+    }
+}
+
 } // namespace sph

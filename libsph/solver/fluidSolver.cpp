@@ -108,7 +108,8 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
     // for at every stage): its flags are discrete, and a switch between the stages of one step
     // costs RK4 its order (docs/theory.md, "Free-surface flags and the order in time").
     preparation_.prepare(*model_, set_, cells_, kernel_, setup_.dx, f, stage == 0 || setup_.freeSurfaceEveryStage);
-    model_->rates(f, set_.position, cells_, kernel_, rates_);
+    if (wantPartRates_) model_->ratesWithParts(f, set_.position, cells_, kernel_, rates_, partRates_);
+    else model_->rates(f, set_.position, cells_, kernel_, rates_);
     // The force on the fluid from the walls and gravity (a coupled tank reacts to it), then the
     // body force g - a_tank of this stage.
     Vec<D> aTank = Vec<D>::Zero();
@@ -194,7 +195,7 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
 template <int D> void FluidSolver<D>::notifyObservers(int stage, double t, double weight) const
 {
     const StageState<D> state{stage, t, weight, &set_, &stageFields_, &cells_, &kernel_, model_.get(), &setup_.fluid,
-                              stageTankAcceleration_};
+                              stageTankAcceleration_, wantPartRates_ ? &partRates_ : nullptr};
     for (StageObserver<D>* o : observers_) o->stage(state);
 }
 

@@ -88,7 +88,11 @@ public:
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
     // Registers an observer of every RK stage (not owned; must outlive the solver's steps).
-    void addStageObserver(StageObserver<D>* observer) { observers_.push_back(observer); }
+    void addStageObserver(StageObserver<D>* observer)
+    {
+        observers_.push_back(observer);
+        wantPartRates_ = wantPartRates_ || observer->wantsPartRates();
+    }
 
 private:
     void rebuildNeighbours();
@@ -123,6 +127,8 @@ private:
     std::vector<double> rho0_, rhoAcc_;
     StageFields<D> stageFields_;                 // of the last evaluate(), for the observers
     std::vector<StageObserver<D>*> observers_;
+    bool wantPartRates_ = false;                 // an observer wants partRates_
+    std::vector<Rates<D>> partRates_;            // each energy part's rates of the last evaluate()
 };
 
 } // namespace sph

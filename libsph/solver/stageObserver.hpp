@@ -22,12 +22,17 @@ template <int D> struct StageState {
     const ModelBase<D>* model = nullptr;
     const FluidProperties<D>* fluid = nullptr;
     Vec<D> frameAcceleration = Vec<D>::Zero();   // a_tank(time)
+    // Each energy part's rates at this stage (ModelBase::partRates), from the model's own pair
+    // loop; null unless an observer asked for them (StageObserver::wantsPartRates).
+    const std::vector<Rates<D>>* partRates = nullptr;
 };
 
 template <int D> class StageObserver {
 public:
     virtual ~StageObserver() = default;
     virtual void stage(const StageState<D>& state) = 0;
+    // True: the solver's pair loop also gives each energy part's rates (StageState::partRates).
+    [[nodiscard]] virtual bool wantsPartRates() const { return false; }
 };
 
 } // namespace sph

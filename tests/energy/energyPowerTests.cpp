@@ -231,6 +231,64 @@ TEST_CASE("energy powers: rhodSPH parts add up to the model", "[energy][powers]"
                  });
 }
 
+// One neighbour walk for the model's rates and its parts' (ModelBase::ratesWithParts, the solver's
+// stage with an energy object): both bit for bit as rates() and partRates() give them apart, so the
+// energy object changes no run; and the observer that asks for the parts gets those.
+namespace {
+
+bool sameBits(const sph::StageFields<2>& f, const sph::Rates<2>& a, const sph::Rates<2>& b)
+{
+    for (std::size_t i = 0; i < f.size; ++i)
+        if (f.kind[i] == Kind::fluid && (a.dudt[i] != b.dudt[i] || a.drhodt[i] != b.drhodt[i])) return false;
+    return true;
+}
+
+class PartsCapture : public sph::StageObserver<2> {
+public:
+    void stage(const sph::StageState<2>& s) override
+    {
+        if (s.stage != 0 || done) return;
+        done = true;
+        REQUIRE(s.partRates != nullptr);
+        std::vector<sph::Rates<2>> apart;
+        s.model->partRates(*s.fields, s.particles->position, *s.cells, *s.kernel, apart);
+        REQUIRE(apart.size() == s.partRates->size());
+        for (std::size_t k = 0; k < apart.size(); ++k) CHECK(sameBits(*s.fields, apart[k], (*s.partRates)[k]));
+    }
+    [[nodiscard]] bool wantsPartRates() const override { return true; }
+    bool done = false;
+};
+
+} // namespace
+
+TEST_CASE("energy powers: one pass gives the model's and the parts' rates bit for bit", "[energy][powers]")
+{
+    const std::string schemes = GENERATE(as<std::string>{}, "model standardSPH;", "model deltaSPH;",
+                                         "model deltaSPH; les { Cs 0.12; lengthOverDx 1; }", "model riemannSPH;",
+                                         "model rhodSPH;", "model deltaStarSPH; les { Cs 0.12; Cdelta 6; }");
+    INFO(schemes);
+    atFirstStage(tankSetup, schemes, [](auto& p) { randomise(p, 17, 0.3); }, [](const sph::StageState<2>& s) {
+        CHECK(s.partRates == nullptr);   // Capture does not ask for them
+        const sph::StageFields<2>& f = *s.fields;
+        sph::Rates<2> alone, fused;
+        alone.resize(f.size);
+        fused.resize(f.size);
+        s.model->rates(f, s.particles->position, *s.cells, *s.kernel, alone);
+        std::vector<sph::Rates<2>> partsAlone, partsFused;
+        s.model->partRates(f, s.particles->position, *s.cells, *s.kernel, partsAlone);
+        s.model->ratesWithParts(f, s.particles->position, *s.cells, *s.kernel, fused, partsFused);
+        CHECK(sameBits(f, alone, fused));
+        REQUIRE(partsFused.size() == partsAlone.size());
+        for (std::size_t k = 0; k < partsAlone.size(); ++k) CHECK(sameBits(f, partsAlone[k], partsFused[k]));
+    });
+    auto solver = sphTest::solverFromText<2>(tankSetup, water, schemes, 1.0, 0.0,
+                                             [](auto& p) { randomise(p, 17, 0.3); });
+    PartsCapture capture;
+    solver.addStageObserver(&capture);
+    solver.advance(1.0);
+    CHECK(capture.done);
+}
+
 TEST_CASE("energy powers: a rigid rotation has P_V = 0 and P_omega = -mu |2 Omega|^2 V inside", "[energy][powers]")
 {
     const double omega = 2.0;

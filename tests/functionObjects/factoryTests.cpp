@@ -69,6 +69,22 @@ TEST_CASE("factory: every type is built, named by its key, with its file in the 
     CHECK(three.size() == 2);
 }
 
+TEST_CASE("factory: `enabled false` leaves an entry out, as in OpenFOAM", "[functionObjects][factory]")
+{
+    const TempCase c;
+    const auto objects = make2("functions\n{\n"
+                               "    energy { type energy; enabled false; }\n"
+                               "    mass { type conservation; enabled true; }\n"
+                               "    p { type probes; points ((0 0)); enabled off; }\n"
+                               "}\n",
+                               c);
+    REQUIRE(objects.size() == 1);
+    CHECK(objects[0]->name() == "mass");
+    CHECK_FALSE(fs::exists(c.root / "postProcessing" / "p"));
+    CHECK_THROWS_WITH(make2("functions\n{\n    m { type conservation; enabled maybe; }\n}\n", c),
+                      Catch::Contains("functions.m.enabled") && Catch::Contains("line 3"));
+}
+
 TEST_CASE("factory: an unknown type lists the valid types", "[functionObjects][factory]")
 {
     const TempCase c;
