@@ -4,6 +4,7 @@
 #pragma once
 #include "kernel/wendlandC2.hpp"
 #include "neighbour/cellList.hpp"
+#include "operators/shiftingVelocity.hpp"
 #include "stage/stageFields.hpp"
 
 #include <vector>
@@ -27,10 +28,12 @@ void computeRenormalisedGradient(const StageFields<D>& f, const double* field, c
 
 // L and, in the same neighbour pass, whichever of the renormalised density gradient
 // <grad rho>^L_i and velocity gradient (grad u)_i[a][b] = d u_a / d x_b (docs/theory.md "The equations as composed terms";
-// walls enter with their ghost velocity) are asked for (non-null). Walls get zero gradients.
+// walls enter with their ghost velocity) are asked for (non-null), and the shift's sums with that
+// weight (shiftingVelocity.hpp; both non-null, every fluid particle's). Walls get zero gradients.
 template <int D>
 void computeRenormalisedFields(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                                const WendlandC2<D>& kernel, std::vector<Mat<D>>& L,
-                               std::vector<Vec<D>>* densityGradient, std::vector<Mat<D>>* velocityGradient);
+                               std::vector<Vec<D>>* densityGradient, std::vector<Mat<D>>* velocityGradient,
+                               const ShiftWeight* shiftWeight = nullptr, ShiftSums<D>* shift = nullptr);
 
 } // namespace sph

@@ -10,12 +10,66 @@
 #include "stage/shiftingSettings.hpp"
 #include "stage/stageFields.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace sph {
 
-// surface / band / normal come from the free-surface detection (docs/theory.md "Free-surface flags and the order in time"); all null for a
+// The pair weight of the shift law, 1 + R (W_ij / W(dx))^n; a whole n (4 in every published
+// setting) by repeated squaring: std::pow was a tenth of a deltaStarSPH step.
+class ShiftWeight {
+public:
+    template <int D>
+    ShiftWeight(const ShiftingSettings& s, const WendlandC2<D>& kernel, double dx)
+        : R_(s.R), n_(s.n), inverseWdx_(1.0 / kernel.value(dx)),
+          whole_(s.n >= 0.0 && s.n <= 64.0 && s.n == std::floor(s.n)), exponent_(whole_ ? static_cast<unsigned>(s.n) : 0u)
+    {
+    }
+    [[nodiscard]] double operator()(double w) const
+    {
+        const double q = w * inverseWdx_;
+        return 1.0 + R_ * (whole_ ? wholePower(q, exponent_) : std::pow(q, n_));
+    }
+
+private:
+    static double wholePower(double x, unsigned n)
+    {
+        double result = 1.0;
+        for (; n != 0; n >>= 1, x *= x)
+            if (n & 1u) result *= x;
+        return result;
+    }
+    double R_, n_, inverseWdx_;
+    bool whole_;
+    unsigned exponent_;
+};
+
+// The neighbour sums of the shift of every fluid particle: sum_j [1 + R (W_ij/W(dx))^n] grad_i W_ij V_j
+// and the walls' share sum_{j wall} W_ij V_j (1/2 on a flat wall face, 0 beyond 2h).
+template <int D> struct ShiftSums {
+    std::vector<Vec<D>> sum;
+    std::vector<double> wallGamma;
+};
+
+// One pair's part of the sums (r = |r_ij|, gradientFactor = the kernel's at r); the renormalisation
+// pass (operators/renormalisation.hpp) calls it in its own walk.
+template <int D>
+inline void addShiftPair(const StageFields<D>& f, std::size_t j, const Vec<D>& rij, double w, double gradientFactor,
+                         const ShiftWeight& weight, Vec<D>& sum, double& wallGamma)
+{
+    sum += (weight(w) * f.volume[j] * gradientFactor) * rij;
+    if (f.kind[j] != Kind::fluid) wallGamma += w * f.volume[j];
+}
+
+// du from the sums (scale = l Umax, the bound Umax / 2), with the free-surface and wall conditions.
+template <int D>
+void shiftingVelocityFromSums(const StageFields<D>& f, const ShiftSums<D>& sums, double lengthScale, double uMax,
+                              const std::uint8_t* surface, const std::uint8_t* band, const Vec<D>* normal,
+                              std::vector<Vec<D>>& shifting);
+
+// The whole shift in its own neighbour walk (the solver fuses the walk into the renormalisation
+// pass). surface / band / normal come from the free-surface detection (docs/theory.md "Free-surface flags and the order in time"); all null for a
 // scene without free surface (then the full shift applies everywhere).
 template <int D>
 void computeShiftingVelocity(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,

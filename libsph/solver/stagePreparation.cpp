@@ -42,10 +42,21 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
     const bool wantSurface = has(needs, Needs::hybridFlags) || has(needs, Needs::shifting);
     const bool wantDensity = has(needs, Needs::densityGradient);
     const bool wantVelocity = wantEddy || wantDiffusivity || has(needs, Needs::velocityGradient);
+    const bool wantShift = has(needs, Needs::shifting);
+    double uMax = 0.0;   // the shift's velocity scale
+    if (wantShift) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (set.kind[i] == Kind::fluid) uMax = std::max(uMax, set.velocity[i].norm());
+        uMax = std::max(uMax, constants.shifting.Uref);
+    }
+    // The shift's neighbour sums come from the renormalisation pass's walk (Ma = 0: no shift).
+    const bool shiftSums = wantShift && uMax > 0.0;
+    const ShiftWeight shiftWeight(constants.shifting, kernel, dx);
     if (wantDensity || wantVelocity || wantSurface || has(needs, Needs::renormalisation)) {
         computeRenormalisedFields<D>(f, set.position, cells, kernel, renormalisation_,
                                      wantDensity ? &densityGradient_ : nullptr,
-                                     wantVelocity ? &velocityGradient_ : nullptr);
+                                     wantVelocity ? &velocityGradient_ : nullptr, shiftSums ? &shiftWeight : nullptr,
+                                     shiftSums ? &shiftSums_ : nullptr);
         f.renormalisation = renormalisation_.data();
         if (wantDensity) f.densityGradient = densityGradient_.data();
         if (wantVelocity) f.velocityGradient = velocityGradient_.data();
@@ -73,14 +84,10 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         }
         f.renormalisedPressure = renormalisedPressure_.data();
     }
-    if (has(needs, Needs::shifting)) {
-        double uMax = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (set.kind[i] == Kind::fluid) uMax = std::max(uMax, set.velocity[i].norm());
-        uMax = std::max(uMax, constants.shifting.Uref);
+    if (wantShift) {
         std::vector<Vec<D>>& du = set.vectorFields["shiftingVelocity"];
-        computeShiftingVelocity<D>(f, set.position, cells, kernel, dx, uMax, constants.shifting,
-                                   freeSurface_.surface.data(), freeSurface_.band.data(), freeSurface_.normal.data(), du);
+        shiftingVelocityFromSums<D>(f, shiftSums_, constants.shifting.lengthOverH * kernel.h(), uMax,
+                                    freeSurface_.surface.data(), freeSurface_.band.data(), freeSurface_.normal.data(), du);
         f.shiftingVelocity = du.data();
     }
 }

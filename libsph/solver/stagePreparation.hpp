@@ -6,6 +6,7 @@
 #include "core/particleSet.hpp"
 #include "models/model.hpp"
 #include "operators/freeSurface.hpp"
+#include "operators/shiftingVelocity.hpp"
 
 #include <vector>
 
@@ -31,6 +32,7 @@ private:
     std::vector<Mat<D>> renormalisation_;
     std::vector<Vec<D>> densityGradient_;
     std::vector<Mat<D>> velocityGradient_;
+    ShiftSums<D> shiftSums_;   // the shift's neighbour sums of the stage (renormalisation pass)
     std::vector<double> diffusivity_;
     std::vector<std::uint8_t> renormalisedPressure_;
     FreeSurfaceFields<D> freeSurface_;

@@ -369,6 +369,50 @@ TEST_CASE("shifting velocity equals the brute-force law for whole and fractional
     }
 }
 
+TEST_CASE("shifting velocity from the renormalisation pass's sums is its own pass's, bit for bit",
+          "[deltaStar][shifting]")
+{
+    // The solver sums the shift in the renormalisation walk (solver/stagePreparation.cpp); a jittered
+    // block with a wall below and a free surface above, whole and fractional n.
+    Block b(24, 20, 0.2, 61u);
+    const double face = 4.0 * b.dx;
+    for (std::size_t i = 0; i < b.set.size(); ++i)
+        if (b.set.position[i][1] < face) b.set.kind[i] = Kind::wall;
+    sph::sortByCell(b.cells, b.set);
+    b.refresh();
+    b.renormalise();
+    b.detect();
+    const std::vector<sph::Mat<2>> L = b.L;
+    const std::vector<Vec<2>> densityGradient = b.densityGradient;
+    const std::vector<sph::Mat<2>> velocityGradient = b.velocityGradient;
+    for (double n : {4.0, 2.5}) {
+        sph::ShiftingSettings s;
+        s.n = n;
+        const double uMax = 0.3;
+        const std::vector<Vec<2>> alone = shift(b, uMax, true, s);
+        const sph::ShiftWeight weight(s, b.kernel, b.dx);
+        sph::ShiftSums<2> sums;
+        std::vector<sph::Mat<2>> fusedL;
+        std::vector<Vec<2>> fusedDensity;
+        std::vector<sph::Mat<2>> fusedVelocity;
+        sph::computeRenormalisedFields<2>(b.fields(), b.set.position, b.cells, b.kernel, fusedL, &fusedDensity,
+                                          &fusedVelocity, &weight, &sums);
+        std::vector<Vec<2>> fused;
+        sph::shiftingVelocityFromSums<2>(b.fields(), sums, s.lengthOverH * b.h, uMax, b.fs.surface.data(),
+                                         b.fs.band.data(), b.fs.normal.data(), fused);
+        int moved = 0, different = 0;
+        for (std::size_t i = 0; i < b.set.size(); ++i) {
+            if (alone[i] != fused[i] || L[i] != fusedL[i] || densityGradient[i] != fusedDensity[i] ||
+                velocityGradient[i] != fusedVelocity[i])
+                ++different;
+            if (alone[i].norm() > 0.0) ++moved;
+        }
+        INFO("n = " << n);
+        CHECK(moved > 200);
+        CHECK(different == 0);
+    }
+}
+
 TEST_CASE("shifting velocity is bounded by Umax / 2", "[deltaStar][shifting]")
 {
     Block b(20, 20, 0.45, 17u);
