@@ -15,27 +15,44 @@
 
 namespace sph {
 
+// The geometry of a pair (i, j) with what `needs` asks for beyond r_ij and grad W: one place for
+// both folds below. pair() is false for j = i and beyond the support.
+template <int D, Needs needs> class PairGeometryOf {
+public:
+    explicit PairGeometryOf(const WendlandC2<D>& kernel)
+        : kernel_(kernel), support2_(kernel.supportSquared()), eta2_(pairEta2OverH2 * kernel.h() * kernel.h())
+    {
+    }
+    [[nodiscard]] bool pair(std::size_t i, std::size_t j, const Vec<D>& rij, double r2, PairGeometry<D>& g) const
+    {
+        if (r2 >= support2_ || j == i) return false;
+        const double r = std::sqrt(r2);
+        g = PairGeometry<D>{j, rij, r2, kernel_.gradientFactor(r) * rij, 0.0, 0.0};
+        if constexpr (has(needs, Needs::kernelValue)) g.w = kernel_.value(r);
+        if constexpr (has(needs, Needs::inverseDistance)) g.invR2 = 1.0 / (r2 + eta2_);
+        return true;
+    }
+
+private:
+    const WendlandC2<D>& kernel_;
+    double support2_, eta2_;
+};
+
 template <int D, bool PerTerm, class... Terms, std::size_t... I>
 void foldPairs(const std::tuple<Terms...>& terms, const StageFields<D>& f, const std::vector<Vec<D>>& positions,
                const CellList<D>& cells, const WendlandC2<D>& kernel, Rates<D>* out, std::index_sequence<I...>)
 {
     constexpr Needs needs = (Needs::none | ... | Terms::needs);
-    constexpr bool wantsKernelValue = has(needs, Needs::kernelValue);
-    constexpr bool wantsInverseDistance = has(needs, Needs::inverseDistance);
+    const PairGeometryOf<D, needs> geometry(kernel);
     const auto n = static_cast<std::ptrdiff_t>(f.size);
-    const double support2 = kernel.supportSquared();
-    const double eta2 = pairEta2OverH2 * kernel.h() * kernel.h();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
         if (f.kind[i] != Kind::fluid) continue;
         std::tuple<typename Terms::Sum...> sums{};
         cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
-            if (r2 >= support2 || j == i) return;
-            const double r = std::sqrt(r2);
-            PairGeometry<D> g{j, rij, r2, kernel.gradientFactor(r) * rij, 0.0, 0.0};
-            if constexpr (wantsKernelValue) g.w = kernel.value(r);
-            if constexpr (wantsInverseDistance) g.invR2 = 1.0 / (r2 + eta2);
+            PairGeometry<D> g;
+            if (!geometry.pair(i, j, rij, r2, g)) return;
             (std::get<I>(terms).pair(f, i, g, std::get<I>(sums)), ...);
         });
         if constexpr (PerTerm) {
@@ -92,11 +109,8 @@ void foldPairsWithParts(const std::tuple<Terms...>& terms, const Parts& parts, c
                         Rates<D>& out, Rates<D>* partOut, std::index_sequence<I...>)
 {
     constexpr Needs needs = (Needs::none | ... | Terms::needs) | needsOfTuple(static_cast<const Parts*>(nullptr));
-    constexpr bool wantsKernelValue = has(needs, Needs::kernelValue);
-    constexpr bool wantsInverseDistance = has(needs, Needs::inverseDistance);
+    const PairGeometryOf<D, needs> geometry(kernel);
     const auto n = static_cast<std::ptrdiff_t>(f.size);
-    const double support2 = kernel.supportSquared();
-    const double eta2 = pairEta2OverH2 * kernel.h() * kernel.h();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
@@ -104,11 +118,8 @@ void foldPairsWithParts(const std::tuple<Terms...>& terms, const Parts& parts, c
         std::tuple<typename Terms::Sum...> sums{};
         typename SumsOfTuple<Parts>::type partSums{};   // used by the split terms' parts only
         cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
-            if (r2 >= support2 || j == i) return;
-            const double r = std::sqrt(r2);
-            PairGeometry<D> g{j, rij, r2, kernel.gradientFactor(r) * rij, 0.0, 0.0};
-            if constexpr (wantsKernelValue) g.w = kernel.value(r);
-            if constexpr (wantsInverseDistance) g.invR2 = 1.0 / (r2 + eta2);
+            PairGeometry<D> g;
+            if (!geometry.pair(i, j, rij, r2, g)) return;
             (std::get<I>(terms).pair(f, i, g, std::get<I>(sums)), ...);
             (
                 [&] {
