@@ -160,9 +160,7 @@ def cost_plot(path, title, ylabel, points):
     ax.grid(True, which="both", lw=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print("\nwrote", os.path.relpath(path, ROOT))
+    save(fig, path, dpi=100)
 
 
 # ----------------------------------------------------------------------------- hydrostatic
@@ -285,9 +283,7 @@ def hydrostatic():
         axes[1, 0].set_ylabel("max |P_y| / (M sqrt(gH)) per tenth")
         fig.tight_layout()
         path = figure("hydrostatic", "hydrostatic_error_history.png")
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        print("wrote", os.path.relpath(path, ROOT))
+        save(fig, path, dpi=100)
         fig, ax = plt.subplots(figsize=(5, 4))
         for (model, N), hist in sorted(histories.items(), key=lambda kv: (kv[0][0], kv[0][1])):
             yy, ee = hist[-1]["profile"]
@@ -300,9 +296,7 @@ def hydrostatic():
         ax.legend(fontsize=7)
         fig.tight_layout()
         path = figure("hydrostatic", "hydrostatic_error_profile.png")
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        print("wrote", os.path.relpath(path, ROOT))
+        save(fig, path, dpi=100)
 
 
 # ----------------------------------------------------------------------------- Buchner wall pressure
@@ -426,9 +420,7 @@ def buchner():
     fig.subplots_adjust(left=0.11)
     buchner_corner(res, H)
     path = figure("damBreak", "buchner_wall_pressure.png")
-    fig.savefig(path, dpi=75)
-    plt.close(fig)
-    print("wrote", os.path.relpath(path, ROOT))
+    save(fig, path, dpi=75)
 
 
 def buchner_corner(res, H):
@@ -458,9 +450,7 @@ def buchner_corner(res, H):
         np.atleast_1d(axes)[0].set_ylabel("y [m] (grey: wall particles; lines: wall faces)")
         fig.colorbar(sc, ax=axes, shrink=0.8, label="fluid p / (rho g H)")
         path = figure("damBreak", "buchner_corner_%s_N%d.png" % (model, N))
-        fig.savefig(path, dpi=90)
-        plt.close(fig)
-        print("wrote", os.path.relpath(path, ROOT))
+        save(fig, path, dpi=90)
         return
 
 
@@ -519,9 +509,7 @@ def front():
     ax.legend(fontsize=7)
     fig.tight_layout()
     path = figure("damBreak", "front_position.png")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print("wrote", os.path.relpath(path, ROOT))
+    save(fig, path, dpi=100)
 
 
 if __name__ == "__main__":
