@@ -14,6 +14,8 @@ endif()
 option(SPH_WITH_OPENMP "Parallelise particle loops with OpenMP" ON)
 option(SPH_NATIVE "Compile with -march=native (not portable)" OFF)
 option(SPH_BUILD_TESTS "Build the Catch2 test suite" ON)
+# sphFoam -parallel: MPI ranks (Debian's OpenMPI), each with its OpenMP threads (docs/parallel.md).
+option(SPH_WITH_MPI "Build the MPI run (sphFoam -parallel) with OpenMPI" ON)
 include(cmake/sanitize.cmake)
 # libFuzzer targets for the dictionary parser (tests/fuzz, bench/fuzz/run.sh); clang only.
 option(SPH_FUZZ "Build the libFuzzer targets of the dictionary parser (needs clang++)" OFF)
@@ -40,6 +42,9 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(muparser REQUIRED)
 if(SPH_WITH_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+if(SPH_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
 include(GNUInstallDirs)

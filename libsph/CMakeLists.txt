@@ -91,6 +91,13 @@ if(SPH_WITH_OPENMP)
 endif()
 target_link_libraries(sph_io PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
 target_link_libraries(sph_io_check PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
+# parallel alone sees MPI (communicator.cpp); SPH_WITH_MPI=0 makes it a single rank.
+if(SPH_WITH_MPI)
+  target_compile_definitions(sph_parallel PRIVATE SPH_WITH_MPI=1)
+  target_link_libraries(sph_parallel PRIVATE MPI::MPI_CXX)
+else()
+  target_compile_definitions(sph_parallel PRIVATE SPH_WITH_MPI=0)
+endif()
 
 # The layers: core -> dictionary -> numerics -> io -> application.
 set(below)
@@ -114,12 +121,18 @@ foreach(layer Core Dictionary Numerics Io Application)
   set(below sph${layer})
 endforeach()
 target_link_libraries(sphIo PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
+if(SPH_WITH_MPI)
+  target_link_libraries(sphNumerics PRIVATE MPI::MPI_CXX)
+endif()
 
 add_library(sph SHARED ${allObjects})
 target_link_libraries(sph PUBLIC Eigen3::Eigen muparser::muparser Boost::program_options
                       PRIVATE hdf5::hdf5 ${VTK_LIBRARIES})
 if(SPH_WITH_OPENMP)
   target_link_libraries(sph PUBLIC OpenMP::OpenMP_CXX)
+endif()
+if(SPH_WITH_MPI)
+  target_link_libraries(sph PRIVATE MPI::MPI_CXX)
 endif()
 target_include_directories(sph PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/libsph>

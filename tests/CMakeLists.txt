@@ -55,7 +55,7 @@ function(sph_script_test_properties name)
   endif()
 endfunction()
 
-foreach(area layers core dictionary case io kernel neighbour setup operators freeSurface solver motion deltaStar riemann energy functionObjects apps utilities faults badInput
+foreach(area layers core dictionary case io kernel neighbour parallel setup operators freeSurface solver motion deltaStar riemann energy functionObjects apps utilities faults badInput
              tutorials install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -60,6 +60,7 @@ void writeRunSummary(const CaseDirectory& caseDir, const RunSummary& s)
        << "  \"fluidParticles\": " << s.fluidParticles << ",\n"
        << "  \"wallParticles\": " << s.wallParticles << ",\n"
        << "  \"threads\": " << s.threads << ",\n"
+       << "  \"ranks\": " << s.ranks << ",\n"
        << "  \"status\": " << quoted(s.status) << ",\n"
        << "  \"signal\": " << s.signal << ",\n"
        << "  \"startTime\": " << number(s.startTime) << ",\n"

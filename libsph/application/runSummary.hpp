@@ -1,7 +1,7 @@
 // The run summary sphFoam writes at the end of every run, finished, stopped or failed:
 // postProcessing/solverPerformance/<startTime>/runSummary.json, one JSON object, for scripts
 // (the bench studies read it instead of the log's "End:" line). Keys: application, version,
-// model, dimension, fluidParticles, wallParticles, threads, status (finished | stopped |
+// model, dimension, fluidParticles, wallParticles, threads (per rank), ranks (MPI), status (finished | stopped |
 // failed), signal, startTime, startStep, endTime, time, step, steps, wallTime [s],
 // stepsPerSecond, particleStepsPerSecond, usPerParticlePerStage, guardCorrections,
 // guardEnergy [J], lastTimeFolder.
@@ -19,6 +19,7 @@ struct RunSummary {
     int dimension = 2;
     std::size_t fluidParticles = 0, wallParticles = 0;
     int threads = 1;
+    int ranks = 1;
     std::string status = "finished";
     int signal = 0;
     double startTime = 0.0, endTime = 0.0, time = 0.0;

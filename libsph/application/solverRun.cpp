@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <optional>
 
@@ -45,18 +46,50 @@ int threadCount()
 #endif
 }
 
+// Runs `body` on rank 0 alone (files of the case: the lock, the time folders, the summary); an
+// error there is raised on every rank, so that no rank waits for one that has stopped.
+void onFirstRank(const Communicator& comm, const std::function<void()>& body)
+{
+    if (!comm.parallel()) {
+        body();
+        return;
+    }
+    std::string failure;
+    if (comm.rank() == 0) {
+        try {
+            body();
+        } catch (const std::exception& e) {
+            failure = e.what();
+            if (failure.empty()) failure = "unknown error";
+        }
+    }
+    const std::vector<char> text = comm.broadcast(std::vector<char>(failure.begin(), failure.end()), 0);
+    if (!text.empty()) throw Error(std::string(text.begin(), text.end()));
+}
+
 template <int D>
 void printStartLines(const FluidSolver<D>& solver, const SolverSetup<D>& setup, const SchemeSettings& schemes,
                      const ControlSettings& control, const CaseDescription& description, const TimeFolder& start,
                      std::int64_t startStep)
 {
     std::cout << "sphFoam: " << D << "D, model " << solver.model().name() << ", " << solver.fluidCount() << " fluid + "
-              << solver.particles().size() - solver.fluidCount() << " wall particles, h = " << setup.h
+              << solver.particleCount() - solver.fluidCount() << " wall particles, h = " << setup.h
               << " m, c0 = " << setup.fluid.c0 << " m/s"
               << (description.walls() ? ", " + schemes.wallVelocity.describe(D) : "") << "\n"
               << "Starting from time " << start.name << " (step " << startStep << "), endTime " << control.endTime
               << " s, writeInterval " << control.writeInterval << " s, CFL " << control.cfl << "\n";
     for (const std::string& line : solver.model().constants().settingLines) std::cout << "Model: " << line << "\n";
+    if (const RankDistribution<D>* ranks = solver.ranks()) {
+        const Communicator& comm = ranks->comm();
+        const ParticleSet<D>& p = solver.particles();
+        double ownFluid = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) ownFluid += ranks->owns(i) && p.kind[i] == Kind::fluid;
+        const std::int64_t copies = comm.sum(std::int64_t(ranks->copies()));
+        std::cout << "Parallel: " << comm.size() << " ranks (recursive coordinate bisection of the fluid), halo "
+                  << ranks->depth() << " supports deep, " << copies << " halo copies in all ("
+                  << double(copies) / double(solver.particleCount()) << " per particle), fluid particles per rank max/mean "
+                  << imbalance(comm, ownFluid) << "\n";
+    }
     if (const double rate = solver.model().constants().diffusionRate; rate > 0.0) {
         const double longest = diffusionTimeStep(rate);
         std::cout << "The model's numerical diffusion limits the step to " << longest << " s ("
@@ -117,10 +150,7 @@ public:
     template <int D> void check(const FluidSolver<D>& solver)
     {
         if (warned_) return;
-        const ParticleSet<D>& p = solver.particles();
-        double uMax = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (p.kind[i] == Kind::fluid) uMax = std::max(uMax, p.velocity[i].norm());
+        const double uMax = solver.largestFluidSpeed();
         if (!(uMax > machLimit * c0_)) return;
         warned_ = true;
         std::cout << "sphFoam: warning: at time " << timeName(solver.time()) << " the largest fluid speed " << uMax
@@ -137,7 +167,8 @@ private:
 };
 
 template <int D>
-int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionaries& dicts, const TimeFolder& start)
+int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionaries& dicts, const TimeFolder& start,
+        const Communicator& comm)
 {
     const ControlSettings control = readControlSettings(dicts.control);
     const SchemeSettings schemes = readSchemeSettings(dicts.schemes);
@@ -151,8 +182,13 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
         solverSetupOfCase<D>(state.description, info, fluid, schemes, control, motion, caseDir);
     const std::shared_ptr<TankMotion> tank = setup.tank;
     auto model = makeModel<D>(dicts.schemes, fluid, ModelContext{setup.h, setup.dx});
-    FluidSolver<D> solver(std::move(state.particles), setup, std::move(model), info.time, info.step);
     auto functions = makeFunctionObjects<D>(dicts.control, caseDir, info.time);
+    if (comm.parallel())
+        for (const auto& fo : functions)
+            if (!fo->runsInParallel())
+                throw Error("function object '" + fo->name() + "' of system/controlDict does not run on several ranks " +
+                            "yet (docs/parallel.md); remove it or run without -parallel");
+    FluidSolver<D> solver(std::move(state.particles), setup, std::move(model), info.time, info.step, comm);
     for (auto& fo : functions)
         if (StageObserver<D>* o = fo->stageObserver()) solver.addStageObserver(o);
     printStartLines(solver, setup, schemes, control, state.description, start, info.step);
@@ -167,8 +203,9 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     summary.model = solver.model().name();
     summary.dimension = D;
     summary.fluidParticles = solver.fluidCount();
-    summary.wallParticles = solver.particles().size() - solver.fluidCount();
+    summary.wallParticles = solver.particleCount() - solver.fluidCount();
     summary.threads = threadCount();
+    summary.ranks = comm.size();
     summary.startTime = info.time;
     summary.startStep = info.step;
     summary.endTime = control.endTime;
@@ -184,7 +221,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
         summary.guardCorrections = solver.guardCorrections();
         summary.guardKinetic = solver.guardKineticEnergy();
         summary.guardPotential = solver.guardPotentialEnergy();
-        writeRunSummary(caseDir, summary);
+        onFirstRank(comm, [&] { writeRunSummary(caseDir, summary); });
     };
 
     double lastWritten = info.time;   // the start folder holds the start state
@@ -203,8 +240,13 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
             out.tankVelocity = k.velocity;
             out.tankFluidForce = solver.fluidForce();
         }
-        solver.sortById();
-        io::writeTimeFolder<D>(caseDir, solver.particles(), out, !cl.noVTK());
+        if (!solver.ranks()) {
+            solver.sortById();
+            io::writeTimeFolder<D>(caseDir, solver.particles(), out, !cl.noVTK());
+        } else {
+            const ParticleSet<D> all = solver.gatherParticles(0);
+            onFirstRank(comm, [&] { io::writeTimeFolder<D>(caseDir, all, out, !cl.noVTK()); });
+        }
         lastWritten = solver.time();
         summary.lastTimeFolder = timeName(solver.time());
         std::cout << why << " time " << timeName(solver.time()) << " (step " << solver.step() << ")\n" << std::flush;
@@ -213,10 +255,17 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     WriteSchedule schedule(control.writeInterval, control.endTime, control.writeTimes);
     double target = schedule.next(solver.time());
     const StopSignals stopSignals("sphFoam");
+    // A signal stops every rank at the same step (mpirun passes it to each rank, not at once).
+    auto caught = [&] {
+        const int signal = StopSignals::caught();
+        return comm.parallel() ? int(comm.max(double(signal))) : signal;
+    };
+    int stopSignal = 0;
     try {
-        while (!schedule.finished(solver.time()) && StopSignals::caught() == 0) {
+        while (!schedule.finished(solver.time()) && (stopSignal = caught()) == 0) {
             const double t0 = solver.time();
             const double dt = solver.advance(target);
+            for (const std::string& line : solver.takeNotices()) std::cout << "sphFoam: " << line << "\n";
             checkStepAdvances(solver.stableStep(), t0, control.endTime);
             mach.check(solver);
             solver.refreshDerivedFields();
@@ -234,7 +283,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
         finish("failed", 0);
         throw Error(std::string(e.what()) + "; the last good state is in time folder " + timeName(solver.time()));
     }
-    if (const int signal = StopSignals::caught()) {
+    if (const int signal = stopSignal) {
         if (solver.time() != lastWritten) write("Wrote");
         finish("stopped", signal);
         RunLog::wallGuard(summary);   // this run's share, as for a finished run
@@ -242,12 +291,22 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
         char spent[96];
         std::snprintf(spent, sizeof spent, "%lld steps in %.2f s wall time", static_cast<long long>(summary.steps),
                       summary.wallTime);
-        std::cerr << "sphFoam: stopped by " << signalName(signal) << " at time " << timeName(solver.time()) << " (step "
+        if (comm.rank() == 0)
+            std::cerr << "sphFoam: stopped by " << signalName(signal) << " at time " << timeName(solver.time()) << " (step "
                   << solver.step() << ", " << spent << "); the state is in time folder " << timeName(solver.time())
                   << ", startFrom latestTime continues from it" << std::endl;
         return 128 + signal;
     }
     finish("finished", 0);
+    if (const RankDistribution<D>* ranks = solver.ranks()) {
+        // What the ranks sent each other: the halo copies, their refreshes and the reductions.
+        const Communicator& c = ranks->comm();
+        const double perStep = double(Communicator::bytesSent()) / double(std::max<std::int64_t>(summary.steps, 1));
+        const std::int64_t copies = c.sum(std::int64_t(ranks->copies()));
+        std::cout << "Parallel: " << c.size() << " ranks, " << copies << " halo copies at the end ("
+                  << double(copies) / double(solver.particleCount()) << " per particle), sent per step and rank: mean "
+                  << c.sum(perStep) / c.size() / 1e3 << " kB, max " << c.max(perStep) / 1e3 << " kB\n";
+    }
     // the summary lines come before "End:", the last line of the log (scripts look for it there)
     RunLog::wallGuard(summary);
     RunLog::end(summary);
@@ -256,20 +315,26 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
 
 } // namespace
 
-int runSolver(const CommandLine& cl)
+int runSolver(const CommandLine& cl, const Communicator& comm)
 {
     const CaseDirectory caseDir(cl.caseDir());
     const RunDictionaries dicts = readRunDictionaries(cl, caseDir);
     const ControlSettings control = readControlSettings(dicts.control);
     // One solver per case, from the first change to the case on (a second one would remove the
-    // first's staging folders; docs/robustness.md).
-    const CaseLock lock(caseDir.root(), "sphFoam");
-    for (const std::string& line : io::recoverStagedFolders(caseDir.root())) std::cout << "sphFoam: " << line << '\n';
+    // first's staging folders; docs/robustness.md). In a parallel run rank 0 holds the lock and
+    // writes every file of the case.
+    std::optional<CaseLock> lock;
+    onFirstRank(comm, [&] {
+        lock.emplace(caseDir.root(), "sphFoam");
+        for (const std::string& line : io::recoverStagedFolders(caseDir.root())) std::cout << "sphFoam: " << line << '\n';
+    });
     // A run killed between publishing a folder and rewriting the .pvd left it one time short.
     const TimeFolder start = startFolder(caseDir, control);
     const int dimension = startDimension(caseDir, start);   // refuses a start folder that is not what it says
-    if (!cl.noVTK() && fs::exists(caseDir.pvdFile())) io::refreshPvd(caseDir);
-    return dimension == 2 ? run<2>(cl, caseDir, dicts, start) : run<3>(cl, caseDir, dicts, start);
+    onFirstRank(comm, [&] {
+        if (!cl.noVTK() && fs::exists(caseDir.pvdFile())) io::refreshPvd(caseDir);
+    });
+    return dimension == 2 ? run<2>(cl, caseDir, dicts, start, comm) : run<3>(cl, caseDir, dicts, start, comm);
 }
 
 } // namespace sph

@@ -3,10 +3,12 @@
 // write time folders and function-object output, report progress, fail loudly.
 #pragma once
 #include "case/commandLine.hpp"
+#include "parallel/communicator.hpp"
 
 namespace sph {
 
 // Returns the exit code: 0 done, 1 failed (the message is printed, the last good state written).
-int runSolver(const CommandLine& commandLine);
+// In a parallel run every rank calls it with the job's communicator.
+int runSolver(const CommandLine& commandLine, const Communicator& comm = Communicator::serial());
 
 } // namespace sph

@@ -30,6 +30,8 @@ bool CommandLine::parse(int argc, const char* const argv[])
             ("latestTime", "act on the latest time folder only");
     }
     if (features_.noVTK) common.add_options()("noVTK", "do not write the ParaView .vtp/.pvd files");
+    if (features_.parallel)
+        common.add_options()("parallel", "run on the ranks of mpirun (MPI): mpirun -np N sphFoam -parallel");
 
     po::options_description all;
     all.add(common);
@@ -59,6 +61,7 @@ bool CommandLine::parse(int argc, const char* const argv[])
         }
     }
     noVTK_ = features_.noVTK && values_.count("noVTK") > 0;
+    parallel_ = features_.parallel && values_.count("parallel") > 0;
     if (!std::filesystem::is_directory(caseDir_))
         throw Error("case directory '" + caseDir_.string() + "' does not exist");
     return true;

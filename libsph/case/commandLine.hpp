@@ -17,6 +17,7 @@ public:
     struct Features {
         bool timeSelection = false;  // -time, -latestTime
         bool noVTK = false;          // -noVTK
+        bool parallel = false;       // -parallel (sphFoam under mpirun)
     };
 
     CommandLine(std::string application, std::string description, Features features);
@@ -35,6 +36,7 @@ public:
     [[nodiscard]] const TimeSelection& timeSelection() const { return timeSelection_; }
     [[nodiscard]] bool latestTime() const { return latestTime_; }
     [[nodiscard]] bool noVTK() const { return noVTK_; }
+    [[nodiscard]] bool parallel() const { return parallel_; }
     [[nodiscard]] const std::vector<std::string>& overrides() const { return overrides_; }
     [[nodiscard]] const boost::program_options::variables_map& values() const { return values_; }
 
@@ -52,6 +54,7 @@ private:
     TimeSelection timeSelection_;
     bool latestTime_ = false;
     bool noVTK_ = false;
+    bool parallel_ = false;
     std::vector<std::string> overrides_;
 };
 

@@ -2,6 +2,7 @@
 #include "functionObjects/conservation.hpp"
 
 #include "case/caseDirectory.hpp"
+#include "solver/rankDistribution.hpp"
 
 namespace sph {
 
@@ -22,11 +23,11 @@ double relative(double value, double reference)
 
 } // namespace
 
-template <int D> FluidTotals<D> fluidTotals(const ParticleSet<D>& set)
+template <int D> FluidTotals<D> fluidTotals(const ParticleSet<D>& set, const std::uint8_t* own)
 {
     FluidTotals<D> t;
     for (std::size_t i = 0; i < set.size(); ++i) {
-        if (set.kind[i] != Kind::fluid) continue;
+        if (set.kind[i] != Kind::fluid || (own && !own[i])) continue;
         t.mass += set.mass[i];
         t.momentum += set.mass[i] * set.velocity[i];
         t.volume += set.mass[i] / set.density[i];
@@ -48,7 +49,15 @@ Conservation<D>::Conservation(std::string name, const Dictionary& dict, const Ca
 template <int D> void Conservation<D>::execute(const SolverView<D>& view)
 {
     if (!schedule_.due(view.time)) return;
-    const FluidTotals<D> t = fluidTotals(*view.particles);
+    FluidTotals<D> t = fluidTotals(*view.particles, view.ranks ? view.ranks->own().data() : nullptr);
+    if (view.ranks) {
+        std::vector<double> v{t.mass, t.volume};
+        for (int a = 0; a < D; ++a) v.push_back(t.momentum[a]);
+        v = view.ranks->comm().sum(v);
+        t.mass = v[0];
+        t.volume = v[1];
+        for (int a = 0; a < D; ++a) t.momentum[a] = v[2 + std::size_t(a)];
+    }
     if (!haveReference_) {
         haveReference_ = true;
         mass0_ = t.mass;
@@ -63,8 +72,8 @@ template <int D> void Conservation<D>::execute(const SolverView<D>& view)
     file_.write(view.time, row);
 }
 
-template FluidTotals<2> fluidTotals<2>(const ParticleSet<2>&);
-template FluidTotals<3> fluidTotals<3>(const ParticleSet<3>&);
+template FluidTotals<2> fluidTotals<2>(const ParticleSet<2>&, const std::uint8_t*);
+template FluidTotals<3> fluidTotals<3>(const ParticleSet<3>&, const std::uint8_t*);
 template class Conservation<2>;
 template class Conservation<3>;
 

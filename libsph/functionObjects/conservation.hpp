@@ -5,6 +5,7 @@
 #include "functionObjects/functionObject.hpp"
 #include "functionObjects/sampleSchedule.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace sph {
@@ -15,7 +16,8 @@ template <int D> struct FluidTotals {
     Vec<D> momentum = Vec<D>::Zero();
     double volume = 0.0;
 };
-template <int D> [[nodiscard]] FluidTotals<D> fluidTotals(const ParticleSet<D>& set);
+// (own: in a parallel run the mask of this rank's own particles; null: every particle.)
+template <int D> [[nodiscard]] FluidTotals<D> fluidTotals(const ParticleSet<D>& set, const std::uint8_t* own = nullptr);
 
 // Columns mass momentum_x momentum_y [momentum_z] volume volumeError massError, where the errors
 // are value / value(first execute) - 1.
@@ -25,6 +27,7 @@ public:
 
     [[nodiscard]] const std::string& name() const override { return name_; }
     void execute(const SolverView<D>& view) override;
+    [[nodiscard]] bool runsInParallel() const override { return true; }
 
 private:
     std::string name_;

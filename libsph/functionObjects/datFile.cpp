@@ -31,7 +31,11 @@ bool validColumn(const std::string& c)
     return true;
 }
 
+bool quietProcess = false;
+
 } // namespace
+
+void DatFile::setQuietProcess(bool quiet) { quietProcess = quiet; }
 
 DatFile::DatFile(const fs::path& caseRoot, const std::string& name, double startTime,
                  const std::vector<std::string>& columns, const std::vector<std::string>& notes)
@@ -41,6 +45,7 @@ DatFile::DatFile(const fs::path& caseRoot, const std::string& name, double start
         if (!validColumn(c)) throw Error("DatFile '" + name + "': invalid column name '" + c + "'");
     const fs::path folder = caseRoot / "postProcessing" / name / timeName(startTime);
     path_ = folder / (name + ".dat");
+    if (quietProcess) return;
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec) throw Error("cannot create folder '" + folder.string() + "': " + ec.message());
@@ -68,6 +73,7 @@ void DatFile::write(double time, const std::vector<double>& values)
     if (values.size() != columns_.size())
         throw Error("DatFile '" + path_.string() + "': " + std::to_string(values.size()) + " values for " +
                     std::to_string(columns_.size()) + " columns");
+    if (quietProcess) return;
     row_.clear();
     appendNumber(row_, time);
     for (double v : values) {

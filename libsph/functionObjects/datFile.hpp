@@ -23,6 +23,9 @@ public:
     void write(double time, const std::vector<double>& values);
 
     [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+    // On the ranks of a parallel run other than the first: every DatFile of the process checks
+    // its columns and values but creates and writes nothing (rank 0 writes the file).
+    static void setQuietProcess(bool quiet);
     [[nodiscard]] const std::vector<std::string>& columns() const { return columns_; }
 
 private:

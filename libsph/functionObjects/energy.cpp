@@ -2,6 +2,7 @@
 #include "functionObjects/energy.hpp"
 
 #include "case/caseDirectory.hpp"
+#include "solver/rankDistribution.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -31,12 +32,20 @@ template <int D> EnergyTerms energyTerms(const SolverView<D>& view)
     const FluidProperties<D>& fluid = *view.fluid;
     EnergyTerms e;
     for (std::size_t i = 0; i < set.size(); ++i) {
-        if (set.kind[i] != Kind::fluid) continue;
+        if (set.kind[i] != Kind::fluid || (view.ranks && !view.ranks->owns(i))) continue;
         const double m = set.mass[i];
         e.kinetic += 0.5 * m * set.velocity[i].squaredNorm();
         e.potential -= m * fluid.g.dot(set.position[i]);
         e.elastic += m * elasticEnergyPerMass(set.density[i], fluid.rho0, fluid.c0);
         e.nonInertialPower -= m * view.frameAcceleration.dot(set.velocity[i]);
+    }
+    if (view.ranks) {
+        const std::vector<double> v =
+            view.ranks->comm().sum(std::vector<double>{e.kinetic, e.potential, e.elastic, e.nonInertialPower});
+        e.kinetic = v[0];
+        e.potential = v[1];
+        e.elastic = v[2];
+        e.nonInertialPower = v[3];
     }
     return e;
 }
@@ -55,7 +64,7 @@ template <int D> double viscousPower(const SolverView<D>& view)
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
-        if (set.kind[i] != Kind::fluid) continue;
+        if (set.kind[i] != Kind::fluid || (view.ranks && !view.ranks->owns(i))) continue;
         const double Vi = set.mass[i] / set.density[i];
         double sum = 0.0;
         view.cells->forEachNeighbour(i, set.position, [&](std::size_t j, const Vec<D>& rij, double r2) {
@@ -71,7 +80,7 @@ template <int D> double viscousPower(const SolverView<D>& view)
     }
     double total = 0.0;
     for (double p : perParticle) total += p;
-    return total;
+    return view.ranks ? view.ranks->comm().sum(total) : total;
 }
 
 namespace {

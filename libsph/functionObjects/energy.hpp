@@ -65,6 +65,7 @@ public:
     [[nodiscard]] StageObserver<D>* stageObserver() override { return this; }
     void stage(const StageState<D>& state) override;
     [[nodiscard]] bool wantsPartRates() const override { return true; }
+    [[nodiscard]] bool runsInParallel() const override { return true; }
 
     [[nodiscard]] const EnergyIntegrals& integrals() const { return total_; }
 

@@ -16,6 +16,7 @@
 #include "solver/stageObserver.hpp"
 #include "stage/energyRole.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace sph {
@@ -48,6 +49,7 @@ private:
 
 // sum_i m_i [u_i . dudt_i + (p_i / rho_i^2) drhodt_i] over fluid particles.
 template <int D>
-[[nodiscard]] double partPower(const StageFields<D>& f, const std::vector<double>& mass, const Rates<D>& rates);
+[[nodiscard]] double partPower(const StageFields<D>& f, const std::vector<double>& mass, const Rates<D>& rates,
+                               const std::uint8_t* own = nullptr);
 
 } // namespace sph

@@ -2,6 +2,7 @@
 #include "functionObjects/front.hpp"
 
 #include "case/caseDirectory.hpp"
+#include "solver/rankDistribution.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,14 +35,39 @@ template <int D> std::string describe(const std::string& name, const Vec<D>& e)
 } // namespace
 
 template <int D>
+FrontPosition frontOf(const SolverView<D>& view, std::vector<std::pair<double, std::size_t>>& fluid, int minNeighbours,
+                      double none);
+
+template <int D>
 FrontPosition frontPosition(const SolverView<D>& view, const Vec<D>& unitDirection, int minNeighbours)
 {
     const ParticleSet<D>& set = *view.particles;
     std::vector<std::pair<double, std::size_t>> fluid;
     fluid.reserve(set.size());
     for (std::size_t i = 0; i < set.size(); ++i)
-        if (set.kind[i] == Kind::fluid) fluid.emplace_back(set.position[i].dot(unitDirection), i);
+        if (set.kind[i] == Kind::fluid && (!view.ranks || view.ranks->owns(i)))
+            fluid.emplace_back(set.position[i].dot(unitDirection), i);
     FrontPosition f;
+    if (view.ranks) {
+        // Each rank's furthest own particle and furthest connected one (its neighbours, halo
+        // copies included, are the serial run's); the run's are the largest of those.
+        FrontPosition mine = frontOf(view, fluid, minNeighbours, -HUGE_VAL);
+        const Communicator& comm = view.ranks->comm();
+        f.front = comm.max(mine.front);
+        f.connected = comm.max(mine.connected);
+        if (f.front == -HUGE_VAL) f.front = 0.0;
+        if (f.connected == -HUGE_VAL) f.connected = 0.0;
+        return f;
+    }
+    return frontOf(view, fluid, minNeighbours, 0.0);
+}
+
+template <int D>
+FrontPosition frontOf(const SolverView<D>& view, std::vector<std::pair<double, std::size_t>>& fluid, int minNeighbours,
+                      double none)
+{
+    const ParticleSet<D>& set = *view.particles;
+    FrontPosition f{none, none};
     if (fluid.empty()) return f;
     // Furthest first; the neighbour count is needed only until a connected particle is found.
     std::sort(fluid.begin(), fluid.end(), [](const auto& a, const auto& b) { return a.first > b.first; });

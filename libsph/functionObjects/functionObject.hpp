@@ -23,6 +23,9 @@ public:
     // An object that integrates over the RK stages (energy) returns itself; the run registers
     // it with the solver. Others: null, and the solver's stages pay nothing for them.
     [[nodiscard]] virtual StageObserver<D>* stageObserver() { return nullptr; }
+    // Whether it gives the serial run's values on several ranks (docs/parallel.md); a parallel
+    // run refuses the others.
+    [[nodiscard]] virtual bool runsInParallel() const { return false; }
 };
 
 // Builds the objects of the `functions` sub-dictionary of system/controlDict (absent: none).

@@ -3,6 +3,7 @@
 
 #include "case/caseDirectory.hpp"
 #include "dictionary/dictionary.hpp"
+#include "solver/rankDistribution.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -93,6 +94,21 @@ ProbeValues<D> interpolateAtPoints(const SolverView<D>& view, const std::vector<
         if (gamma > 0.0) {
             out.p[k] = sumP / gamma;
             out.u[k] = sumU / gamma;
+        }
+    }
+    if (view.ranks) {
+        // The rank that owns the point has all its neighbours (own and halo copies): its values
+        // are the serial run's; the others add zeros to them.
+        std::vector<double> values;
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const bool mine = view.ranks->decomposition().owner(points[k]) == view.ranks->comm().rank();
+            values.push_back(mine ? out.p[k] : 0.0);
+            for (int a = 0; a < D; ++a) values.push_back(mine ? out.u[k][a] : 0.0);
+        }
+        values = view.ranks->comm().sum(values);
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            out.p[k] = values[(D + 1) * k];
+            for (int a = 0; a < D; ++a) out.u[k][a] = values[(D + 1) * k + 1 + std::size_t(a)];
         }
     }
     return out;

@@ -29,6 +29,7 @@ public:
 
     [[nodiscard]] const std::string& name() const override { return name_; }
     void execute(const SolverView<D>& view) override;
+    [[nodiscard]] bool runsInParallel() const override { return true; }
 
 private:
     std::string name_;

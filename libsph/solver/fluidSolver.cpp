@@ -47,11 +47,35 @@ template <int D> std::string positionText(const Vec<D>& r)
 template <int D>
 FluidSolver<D>::FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std::unique_ptr<ModelBase<D>> model,
                             double time, std::int64_t step)
+    : FluidSolver(std::move(particles), std::move(setup), std::move(model), time, step, Communicator::serial())
+{
+}
+
+template <int D>
+FluidSolver<D>::FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std::unique_ptr<ModelBase<D>> model,
+                            double time, std::int64_t step, const Communicator& comm)
     : set_(std::move(particles)), setup_(std::move(setup)), model_(std::move(model)), kernel_(setup_.h),
       cells_(makeCells(setup_, kernel_.support())), time_(time), step_(step)
 {
     fluidCount_ = set_.count(Kind::fluid);
+    particleCount_ = set_.size();
+    for (std::size_t i = 0; i < set_.size(); ++i)
+        if (set_.kind[i] == Kind::wall) set_.velocity[i].setZero();   // walls rest in the tank frame
+    if (comm.parallel()) {
+        const int depth = RankDistribution<D>::haloDepth(model_->needs());
+        const double width = depth * kernel_.support() * (1.0 + candidateSkin);
+        ranks_ = std::make_unique<RankDistribution<D>>(comm, Box<D>{setup_.boxLo, setup_.boxHi}, setup_.periodic, width,
+                                                       depth);
+        ranks_->distribute(set_);
+    }
+    rebuildNeighbours();
+    refreshDerivedFields();
+}
+
+template <int D> void FluidSolver<D>::resizeStageStorage()
+{
     const std::size_t n = set_.size();
+    if (rates_.drhodt.size() == n) return;
     viscousVelocity_.assign(n, Vec<D>::Zero());
     volume_.assign(n, 0.0);
     fluidMask_.assign(n, 0.0);
@@ -62,10 +86,21 @@ FluidSolver<D>::FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std:
     rAcc_.resize(n);
     uAcc_.resize(n);
     rhoAcc_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-        if (set_.kind[i] == Kind::wall) set_.velocity[i].setZero();   // walls rest in the tank frame
-    rebuildNeighbours();
-    refreshDerivedFields();
+}
+
+template <int D> double FluidSolver<D>::largestFluidSpeed() const
+{
+    double uMax = 0.0;
+    for (std::size_t i = 0; i < set_.size(); ++i)
+        if (set_.kind[i] == Kind::fluid && owns(i)) uMax = std::max(uMax, set_.velocity[i].norm());
+    return largestOwn(uMax);
+}
+
+template <int D> ParticleSet<D> FluidSolver<D>::gatherParticles(int root)
+{
+    if (ranks_) return ranks_->gather(set_, root);
+    sortById();
+    return set_;
 }
 
 template <int D> Vec<D> FluidSolver<D>::frameAcceleration(double t) const
@@ -80,7 +115,13 @@ template <int D> TankKinematics FluidSolver<D>::tank() const
 
 template <int D> void FluidSolver<D>::rebuildNeighbours()
 {
-    (void)sortByCellAndId<D>(set_, cells_);
+    if (ranks_) {
+        std::string line = ranks_->redistribute(set_, time_);
+        if (!line.empty()) notices_.push_back(std::move(line));
+    }
+    resizeStageStorage();
+    const std::vector<std::size_t> order = sortByCellAndId<D>(set_, cells_);
+    if (ranks_) ranks_->reordered(set_, order);
     cells_.recordCandidates(set_.position, candidateSkin);
     for (std::size_t i = 0; i < set_.size(); ++i) fluidMask_[i] = set_.kind[i] == Kind::fluid ? 1.0 : 0.0;
     activeWalls_ = wallsNearFluid<D>(set_, viscousVelocity_, cells_, setup_.fluid);
@@ -107,7 +148,8 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
     // The free surface is detected at the step's first stage and kept for the others (unless asked
     // for at every stage): its flags are discrete, and a switch between the stages of one step
     // costs RK4 its order (docs/theory.md, "Free-surface flags and the order in time").
-    preparation_.prepare(*model_, set_, cells_, kernel_, setup_.dx, f, stage == 0 || setup_.freeSurfaceEveryStage);
+    preparation_.prepare(*model_, set_, cells_, kernel_, setup_.dx, f, stage == 0 || setup_.freeSurfaceEveryStage,
+                         ranks_.get());
     if (wantPartRates_) model_->ratesWithParts(f, set_.position, cells_, kernel_, rates_, partRates_);
     else model_->rates(f, set_.position, cells_, kernel_, rates_);
     // The force on the fluid from the walls and gravity (a coupled tank reacts to it), then the
@@ -116,8 +158,8 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
     if (setup_.tank) {
         double force = 0.0;
         for (std::size_t i = 0; i < n; ++i)
-            if (set_.kind[i] == Kind::fluid) force += set_.mass[i] * (rates_.dudt[i] + fluid.g).dot(setup_.up);
-        fluidForce_ = force;
+            if (set_.kind[i] == Kind::fluid && owns(i)) force += set_.mass[i] * (rates_.dudt[i] + fluid.g).dot(setup_.up);
+        fluidForce_ = ranks_ ? ranks_->comm().sum(force) : force;
         aTank = setup_.tank->stage(stage, t, dt, force).acceleration * setup_.up;
     }
     stageTankAcceleration_ = aTank;
@@ -128,13 +170,9 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
 
 template <int D> double FluidSolver<D>::advance(double targetTime)
 {
-    const std::size_t n = set_.size();
     rebuildNeighbours();
-    double uMax = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (set_.kind[i] != Kind::fluid) continue;
-        uMax = std::max(uMax, set_.velocity[i].norm());
-    }
+    const std::size_t n = set_.size();
+    const double uMax = largestFluidSpeed();
 
     for (std::size_t i = 0; i < n; ++i) {
         r0_[i] = set_.position[i];
@@ -147,7 +185,8 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     evaluate(t0, 0, 0.0);
     double aMax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-        if (set_.kind[i] == Kind::fluid) aMax = std::max(aMax, rates_.dudt[i].norm());
+        if (set_.kind[i] == Kind::fluid && owns(i)) aMax = std::max(aMax, rates_.dudt[i].norm());
+    aMax = largestOwn(aMax);
     const TimeStepLimits limits{setup_.cfl, setup_.h, setup_.fluid.c0,
                                 std::max(setup_.fluid.nu + preparation_.maxEddyViscosity(), preparation_.maxDiffusivity()),
                                 model_->constants().diffusionRate};
@@ -165,15 +204,17 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
             // Particles move with u + du in the quasi-Lagrangian models (seed Eq. 1).
             const std::vector<Vec<D>>* shift = preparation_.shiftingVelocity(set_);
             for (std::size_t i = 0; i < n; ++i) {
-                if (set_.kind[i] != Kind::fluid) continue;
+                if (set_.kind[i] != Kind::fluid || !owns(i)) continue;
                 const Vec<D> drdt = shift ? Vec<D>(set_.velocity[i] + (*shift)[i]) : set_.velocity[i];
                 rk4::update(stage, r0_[i], drdt, rAcc_[i], set_.position[i]);
                 rk4::update(stage, u0_[i], rates_.dudt[i], uAcc_[i], set_.velocity[i]);
                 rk4::update(stage, rho0_[i], rates_.drhodt[i], rhoAcc_[i], set_.density[i]);
             }
+            if (ranks_) ranks_->refreshCopies(set_);
         }
         time_ = lands ? targetTime : t0 + dt;
         if (setup_.wallGuard) guardWalls();
+        if (ranks_ && setup_.wallGuard) ranks_->refreshCopies(set_);
         checkState(time_);
         cells_.keepCandidates(set_.position);   // for the refresh and the function objects
         if (setup_.tank) setup_.tank->accept(dt);
@@ -195,14 +236,14 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
 template <int D> void FluidSolver<D>::notifyObservers(int stage, double t, double weight) const
 {
     const StageState<D> state{stage, t, weight, &set_, &stageFields_, &cells_, &kernel_, model_.get(), &setup_.fluid,
-                              stageTankAcceleration_, wantPartRates_ ? &partRates_ : nullptr};
+                              stageTankAcceleration_, wantPartRates_ ? &partRates_ : nullptr, ranks_.get()};
     for (StageObserver<D>* o : observers_) o->stage(state);
 }
 
 template <int D> void FluidSolver<D>::guardWalls()
 {
     for (std::size_t i = 0; i < set_.size(); ++i) {
-        if (set_.kind[i] != Kind::fluid) continue;
+        if (set_.kind[i] != Kind::fluid || !owns(i)) continue;
         Vec<D>& r = set_.position[i];
         Vec<D>& u = set_.velocity[i];
         for (int a = 0; a < D; ++a) {
@@ -227,6 +268,28 @@ template <int D> void FluidSolver<D>::guardWalls()
 
 template <int D> void FluidSolver<D>::checkState(double t) const
 {
+    std::string failure;
+    try {
+        checkOwnParticles(t);
+    } catch (const Error& e) {
+        failure = e.what();
+    }
+    if (ranks_) {
+        // Every rank stops with the message of the lowest rank that found a failure.
+        const Communicator& comm = ranks_->comm();
+        const double first = comm.min(failure.empty() ? double(comm.size()) : double(comm.rank()));
+        if (first < comm.size()) {
+            const std::vector<char> text =
+                comm.broadcast(std::vector<char>(failure.begin(), failure.end()), static_cast<int>(first));
+            failure.assign(text.begin(), text.end());
+            failure += " (rank " + std::to_string(static_cast<int>(first)) + ")";
+        }
+    }
+    if (!failure.empty()) throw Error(failure);
+}
+
+template <int D> void FluidSolver<D>::checkOwnParticles(double t) const
+{
     auto fail = [&](std::size_t i, const std::string& what) {
         std::ostringstream os;
         os << "particle id " << set_.id[i] << ' ' << what << " at position " << positionText<D>(set_.position[i])
@@ -234,7 +297,7 @@ template <int D> void FluidSolver<D>::checkState(double t) const
         throw Error(os.str());
     };
     for (std::size_t i = 0; i < set_.size(); ++i) {
-        if (set_.kind[i] != Kind::fluid) continue;
+        if (set_.kind[i] != Kind::fluid || !owns(i)) continue;
         if (!set_.position[i].allFinite()) fail(i, "has a non-finite position");
         if (!set_.velocity[i].allFinite()) fail(i, "has a non-finite velocity");
         if (!std::isfinite(set_.density[i])) fail(i, "has a non-finite density");
@@ -283,6 +346,7 @@ template <int D> SolverView<D> FluidSolver<D>::view() const
     v.h = setup_.h;
     v.dx = setup_.dx;
     v.model = model_.get();
+    v.ranks = ranks_.get();
     return v;
 }
 

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "models/model.hpp"
 #include "physics/tankMotion.hpp"
+#include "solver/rankDistribution.hpp"
 #include "solver/solverView.hpp"
 #include "solver/stageObserver.hpp"
 #include "solver/stagePreparation.hpp"
@@ -52,6 +53,10 @@ template <int D> class FluidSolver {
 public:
     FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std::unique_ptr<ModelBase<D>> model, double time,
                 std::int64_t step);
+    // A parallel run (comm.size() > 1; docs/parallel.md): every rank gives the whole state, keeps
+    // its own particles and halo copies; every public call is then collective.
+    FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std::unique_ptr<ModelBase<D>> model, double time,
+                std::int64_t step, const Communicator& comm);
 
     // One RK4 step towards targetTime: the stable step, or exactly the rest when it is shorter
     // (so that write times are hit exactly). Returns the step taken.
@@ -64,7 +69,18 @@ public:
 
     [[nodiscard]] double time() const { return time_; }
     [[nodiscard]] std::int64_t step() const { return step_; }
+    // This rank's particles: in a parallel run its own and the halo copies (ranks()->owns(i)).
     [[nodiscard]] const ParticleSet<D>& particles() const { return set_; }
+    // The particles of every rank (fluid and wall), and the largest fluid speed of the run.
+    [[nodiscard]] std::size_t particleCount() const { return particleCount_; }
+    [[nodiscard]] double largestFluidSpeed() const;
+    // The parallel run's ranks (null in a serial run).
+    [[nodiscard]] const RankDistribution<D>* ranks() const { return ranks_.get(); }
+    // Every rank's own particles on rank `root` in id order (empty elsewhere); in a serial run a
+    // copy of the particles in id order. Collective.
+    [[nodiscard]] ParticleSet<D> gatherParticles(int root);
+    // Lines for the log since the last call (rebalancing of the ranks).
+    [[nodiscard]] std::vector<std::string> takeNotices() { return std::move(notices_); }
     // Puts the particles in id order, for output (the cell reordering stays invisible, and no
     // copy of the state is made). The neighbour structure is stale until the next advance(),
     // which rebuilds it first.
@@ -81,10 +97,17 @@ public:
     // velocities took out and the potential energy EP = -sum m g.r their mirrored positions put in
     // [J]. guardEnergy() = kinetic - potential: the decrease of EK + EP (+ EC, unchanged: the
     // density is kept) across the corrections, all the energy the guard takes out of the balance.
-    [[nodiscard]] std::int64_t guardCorrections() const { return guardCorrections_; }
-    [[nodiscard]] double guardKineticEnergy() const { return guardKinetic_; }
-    [[nodiscard]] double guardPotentialEnergy() const { return guardPotential_; }
-    [[nodiscard]] double guardEnergy() const { return guardKinetic_ - guardPotential_; }
+    // (Summed over the ranks in a parallel run: collective.)
+    [[nodiscard]] std::int64_t guardCorrections() const
+    {
+        return ranks_ ? ranks_->comm().sum(guardCorrections_) : guardCorrections_;
+    }
+    [[nodiscard]] double guardKineticEnergy() const { return ranks_ ? ranks_->comm().sum(guardKinetic_) : guardKinetic_; }
+    [[nodiscard]] double guardPotentialEnergy() const
+    {
+        return ranks_ ? ranks_->comm().sum(guardPotential_) : guardPotential_;
+    }
+    [[nodiscard]] double guardEnergy() const { return guardKineticEnergy() - guardPotentialEnergy(); }
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
     // Registers an observer of every RK stage (not owned; must outlive the solver's steps).
@@ -96,8 +119,12 @@ public:
 
 private:
     void rebuildNeighbours();
+    void resizeStageStorage();
+    [[nodiscard]] bool owns(std::size_t i) const { return !ranks_ || ranks_->owns(i); }
+    [[nodiscard]] double largestOwn(double local) const { return ranks_ ? ranks_->comm().max(local) : local; }
     void evaluate(double t, int stage, double dt);   // rates_ at the current state (RK stage, step)
-    void checkState(double t) const;  // throws SolverFailure on NaN/Inf or a lost particle
+    void checkState(double t) const;  // throws on NaN/Inf or a lost particle (every rank alike)
+    void checkOwnParticles(double t) const;
     void guardWalls();                // the wall guard of SolverSetup
     void notifyObservers(int stage, double t, double weight) const;
     Vec<D> frameAcceleration(double t) const;   // of the accepted state
@@ -116,6 +143,9 @@ private:
     double lastDt_ = 0.0;
     LimitedTimeStep stableStep_;
     std::size_t fluidCount_ = 0;
+    std::size_t particleCount_ = 0;
+    std::unique_ptr<RankDistribution<D>> ranks_;
+    std::vector<std::string> notices_;
 
     // Stage storage (index = local particle index).
     std::vector<std::size_t> activeWalls_;   // walls that may see fluid before the next rebuild

@@ -11,6 +11,7 @@
 namespace sph {
 
 template <int D> class ModelBase;
+template <int D> class RankDistribution;
 
 template <int D> struct SolverView {
     double time = 0.0;
@@ -27,6 +28,9 @@ template <int D> struct SolverView {
     // Energy the wall guard removed since the run started [J]: the kinetic energy of the removed
     // wall-normal velocities minus the potential energy (-m g.r) the mirrored positions added.
     double guardEnergy = 0.0;
+    // A parallel run's ranks (null in a serial run): `particles` are this rank's own particles and
+    // halo copies (ranks->owns(i)); sums over particles take the own ones and add over the ranks.
+    const RankDistribution<D>* ranks = nullptr;
 };
 
 } // namespace sph

@@ -10,6 +10,8 @@
 
 namespace sph {
 
+template <int D> class RankDistribution;
+
 // One RK4 stage: the state the stage's rates were evaluated at, and its quadrature weight.
 template <int D> struct StageState {
     int stage = 0;                // 0..3; stage 0 starts a step (a retried step starts again at 0)
@@ -25,6 +27,8 @@ template <int D> struct StageState {
     // Each energy part's rates at this stage (ModelBase::partRates), from the model's own pair
     // loop; null unless an observer asked for them (StageObserver::wantsPartRates).
     const std::vector<Rates<D>>* partRates = nullptr;
+    // A parallel run's ranks (null in a serial run): sums take the own particles and add over the ranks.
+    const RankDistribution<D>* ranks = nullptr;
 };
 
 template <int D> class StageObserver {

@@ -17,23 +17,24 @@ namespace {
 // (upper > 0: capped at upper.)
 template <int D>
 double scaledStrainRate(const ParticleSet<D>& set, const std::vector<Mat<D>>& velocityGradient, double scale2,
-                        std::vector<double>& out, double upper = 0.0)
+                        std::vector<double>& out, double upper, const RankDistribution<D>* ranks)
 {
     out.resize(set.size());
     double largest = 0.0;
     for (std::size_t i = 0; i < set.size(); ++i) {
         out[i] = set.kind[i] == Kind::fluid ? scale2 * strainRateNorm<D>(velocityGradient[i]) : 0.0;
         if (upper > 0.0) out[i] = std::min(out[i], upper);
-        largest = std::max(largest, out[i]);
+        if (!ranks || ranks->owns(i)) largest = std::max(largest, out[i]);
     }
-    return largest;
+    return ranks ? ranks->comm().max(largest) : largest;
 }
 
 } // namespace
 
 template <int D>
 void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set, const CellList<D>& cells,
-                                  const WendlandC2<D>& kernel, double dx, StageFields<D>& f, bool detectSurface)
+                                  const WendlandC2<D>& kernel, double dx, StageFields<D>& f, bool detectSurface,
+                                  const RankDistribution<D>* ranks)
 {
     const std::size_t n = set.size();
     const Needs needs = model.needs();
@@ -47,7 +48,8 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
     double uMax = 0.0;   // the shift's velocity scale
     if (wantShift) {
         for (std::size_t i = 0; i < n; ++i)
-            if (set.kind[i] == Kind::fluid) uMax = std::max(uMax, set.velocity[i].norm());
+            if (set.kind[i] == Kind::fluid && (!ranks || ranks->owns(i))) uMax = std::max(uMax, set.velocity[i].norm());
+        if (ranks) uMax = ranks->comm().max(uMax);
         uMax = std::max(uMax, constants.shifting.Uref);
     }
     // The shift's neighbour sums come from the renormalisation pass's walk (Ma = 0: no shift).
@@ -66,13 +68,13 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
     if (wantEddy) {
         // LES closure (docs/theory.md "LES closure"): nu_T,i = (Cs l)^2 ||D_i||; walls 0.
         std::vector<double>& nuT = set.scalarFields["eddyViscosity"];
-        maxEddyViscosity_ = scaledStrainRate<D>(set, velocityGradient_, constants.eddyViscosityScale2, nuT);
+        maxEddyViscosity_ = scaledStrainRate<D>(set, velocityGradient_, constants.eddyViscosityScale2, nuT, 0.0, ranks);
         f.eddyViscosity = nuT.data();
     }
     if (wantDiffusivity) {
         // delta-LES-SPH (docs/theory.md "LES closure"): delta_i = min((C_delta l)^2 ||D_i||, deltaMax h c0); walls 0.
         maxDiffusivity_ = scaledStrainRate<D>(set, velocityGradient_, constants.diffusivityScale2, diffusivity_,
-                                              constants.diffusivityMax);
+                                              constants.diffusivityMax, ranks);
         f.diffusivity = diffusivity_.data();
     }
     if (wantSurface) {

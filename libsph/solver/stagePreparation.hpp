@@ -7,6 +7,7 @@
 #include "models/model.hpp"
 #include "operators/freeSurface.hpp"
 #include "operators/shiftingVelocity.hpp"
+#include "solver/rankDistribution.hpp"
 
 #include <vector>
 
@@ -18,9 +19,11 @@ public:
     // (eddyViscosity, freeSurface, normal, shiftingVelocity) are kept in the particle set, so
     // they follow its reordering and are written with it. detectSurface false keeps the
     // free-surface fields of the previous call (the same particles in the same order: the
-    // later stages of one step).
+    // later stages of one step). In a parallel run (`ranks`) the largest values (the shift's
+    // velocity scale, the time-step limits) are those of every rank's own particles.
     void prepare(const ModelBase<D>& model, ParticleSet<D>& set, const CellList<D>& cells,
-                 const WendlandC2<D>& kernel, double dx, StageFields<D>& f, bool detectSurface = true);
+                 const WendlandC2<D>& kernel, double dx, StageFields<D>& f, bool detectSurface = true,
+                 const RankDistribution<D>* ranks = nullptr);
 
     [[nodiscard]] double maxEddyViscosity() const { return maxEddyViscosity_; }
     // The largest adaptive density diffusivity delta_i (0 without it): an explicit diffusion too.

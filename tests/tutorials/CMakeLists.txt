@@ -31,3 +31,14 @@ add_test(NAME "tutorial: heaveSloshing2D Allstudy"
           ${CMAKE_CURRENT_BINARY_DIR}/allstudy)
 sph_script_test_properties("tutorial: heaveSloshing2D Allstudy")
 set_tests_properties("tutorial: heaveSloshing2D Allstudy" PROPERTIES SKIP_RETURN_CODE 77)
+
+# The dam break's Allrun with sphFoam on two MPI ranks (NP=2 ./Allrun, docs/parallel.md); its own
+# work folder, so that it does not collide with the serial smoke test.
+if(SPH_WITH_MPI)
+  add_test(NAME "tutorial: damBreak2D Allrun on 2 MPI ranks (NP=2)"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smokeTest.sh $<TARGET_FILE_DIR:sphFoam>
+            ${PROJECT_SOURCE_DIR}/tutorials/damBreak2D ${CMAKE_CURRENT_BINARY_DIR}/np2 ENDTIME=0.02 NP=2
+            MPIRUN=${MPIEXEC_EXECUTABLE})
+  set_tests_properties("tutorial: damBreak2D Allrun on 2 MPI ranks (NP=2)" PROPERTIES LABELS app PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()

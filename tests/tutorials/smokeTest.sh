@@ -27,6 +27,12 @@ for app in $(grep -oE '^ *runApplication +[A-Za-z]+' Allrun | awk '{ print $2 }'
     if grep -qiwE 'nan|[-+]?inf' "log.$app"; then fail "log.$app reports a NaN or an infinity"; fi
 done
 grep -q '^Wrote \./0/particles\.h5' log.caseSetup || fail "log.caseSetup does not end with the particles written"
+# NP=N: sphFoam ran on N MPI ranks.
+for knob in "$@"; do
+    case $knob in
+        NP=*) grep -q "^Parallel: ${knob#NP=} ranks" log.sphFoam || fail "log.sphFoam has no 'Parallel: ${knob#NP=} ranks' line" ;;
+    esac
+done
 steps=$(awk '/^End: / { print $2 }' log.sphFoam)
 [ "${steps:-0}" -gt 0 ] || fail "log.sphFoam has no End: line with the steps taken"
 

@@ -1,0 +1,290 @@
+// Migration and halo copies (particleExchange.hpp).
+#include "parallel/particleExchange.hpp"
+
+#include "core/error.hpp"
+
+#include <cstring>
+
+namespace sph {
+
+namespace {
+
+template <class T> void put(std::vector<char>& b, const T& v)
+{
+    const std::size_t at = b.size();
+    b.resize(at + sizeof(T));
+    std::memcpy(b.data() + at, &v, sizeof(T));
+}
+
+template <class T> T take(const std::vector<char>& b, std::size_t& at)
+{
+    if (at + sizeof(T) > b.size()) throw Error("particle exchange: a message ends inside a particle");
+    T v;
+    std::memcpy(&v, b.data() + at, sizeof(T));
+    at += sizeof(T);
+    return v;
+}
+
+template <int D> void putVec(std::vector<char>& b, const Vec<D>& v)
+{
+    for (int a = 0; a < D; ++a) put(b, v[a]);
+}
+
+template <int D> Vec<D> takeVec(const std::vector<char>& b, std::size_t& at)
+{
+    Vec<D> v;
+    for (int a = 0; a < D; ++a) v[a] = take<double>(b, at);
+    return v;
+}
+
+// A message starts with the names of the sender's named fields; the receiver adds those it lacks
+// (zero for its other particles) and reads the values into the fields of those names.
+template <int D> void putHeader(const ParticleSet<D>& set, std::vector<char>& b)
+{
+    auto names = [&](const auto& fields) {
+        put(b, static_cast<std::uint32_t>(fields.size()));
+        for (const auto& [name, f] : fields) {
+            put(b, static_cast<std::uint32_t>(name.size()));
+            b.insert(b.end(), name.begin(), name.end());
+        }
+    };
+    names(set.scalarFields);
+    names(set.vectorFields);
+}
+
+struct NamedSlots {
+    std::vector<std::string> scalars, vectors;
+};
+
+template <int D> NamedSlots takeHeader(ParticleSet<D>& set, const std::vector<char>& b, std::size_t& at)
+{
+    NamedSlots slots;
+    auto names = [&](std::vector<std::string>& out) {
+        const auto count = take<std::uint32_t>(b, at);
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const auto length = take<std::uint32_t>(b, at);
+            if (at + length > b.size()) throw Error("particle exchange: a message ends inside a field name");
+            out.emplace_back(b.data() + at, length);
+            at += length;
+        }
+    };
+    names(slots.scalars);
+    names(slots.vectors);
+    for (const std::string& name : slots.scalars)
+        if (!set.scalarFields.count(name)) set.scalarFields[name].assign(set.size(), 0.0);
+    for (const std::string& name : slots.vectors)
+        if (!set.vectorFields.count(name)) set.vectorFields[name].assign(set.size(), Vec<D>::Zero());
+    return slots;
+}
+
+template <int D> void packFields(const ParticleSet<D>& set, std::size_t i, HaloFields fields, std::vector<char>& b)
+{
+    if (has(fields, HaloFields::state)) {
+        putVec<D>(b, set.position[i]);
+        putVec<D>(b, set.velocity[i]);
+        put(b, set.density[i]);
+    }
+    if (has(fields, HaloFields::pressure)) put(b, set.pressure[i]);
+    if (has(fields, HaloFields::named)) {
+        for (const auto& [name, f] : set.scalarFields) put(b, f[i]);
+        for (const auto& [name, f] : set.vectorFields) putVec<D>(b, f[i]);
+    }
+}
+
+template <int D>
+void unpackFields(ParticleSet<D>& set, std::size_t i, HaloFields fields, const NamedSlots& slots,
+                  const std::vector<char>& b, std::size_t& at)
+{
+    if (has(fields, HaloFields::state)) {
+        set.position[i] = takeVec<D>(b, at);
+        set.velocity[i] = takeVec<D>(b, at);
+        set.density[i] = take<double>(b, at);
+    }
+    if (has(fields, HaloFields::pressure)) set.pressure[i] = take<double>(b, at);
+    if (has(fields, HaloFields::named)) {
+        for (const std::string& name : slots.scalars) set.scalarFields[name][i] = take<double>(b, at);
+        for (const std::string& name : slots.vectors) set.vectorFields[name][i] = takeVec<D>(b, at);
+    }
+}
+
+constexpr HaloFields allFields = HaloFields::state | HaloFields::pressure | HaloFields::named;
+
+} // namespace
+
+template <int D> std::vector<char> packParticles(const ParticleSet<D>& set, const std::vector<std::size_t>& indices)
+{
+    std::vector<char> bytes;
+    putHeader<D>(set, bytes);
+    for (std::size_t i : indices) {
+        put(bytes, set.id[i]);
+        put(bytes, set.mass[i]);
+        put(bytes, static_cast<std::uint8_t>(set.kind[i]));
+        packFields<D>(set, i, allFields, bytes);
+    }
+    return bytes;
+}
+
+template <int D> void unpackParticles(ParticleSet<D>& set, const std::vector<char>& bytes)
+{
+    if (bytes.empty()) return;
+    std::size_t at = 0;
+    const NamedSlots slots = takeHeader<D>(set, bytes, at);
+    while (at < bytes.size()) {
+        const auto id = take<std::int64_t>(bytes, at);
+        const auto mass = take<double>(bytes, at);
+        const auto kind = take<std::uint8_t>(bytes, at);
+        if (kind > static_cast<std::uint8_t>(Kind::wall)) throw Error("particle exchange: particle id " + std::to_string(id) + " arrived with an unknown kind");
+        const std::size_t i = set.add(Vec<D>::Zero(), Vec<D>::Zero(), 0.0, 0.0, mass, static_cast<Kind>(kind));
+        set.id[i] = id;
+        unpackFields<D>(set, i, allFields, slots, bytes, at);
+    }
+}
+
+template <int D> void keepParticles(ParticleSet<D>& set, const std::vector<std::uint8_t>& keep)
+{
+    if (keep.size() != set.size()) throw Error("keepParticles: a mask of " + std::to_string(keep.size()) + " for " + std::to_string(set.size()) + " particles");
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (!keep[i]) continue;
+        if (out != i) {
+            set.position[out] = set.position[i];
+            set.velocity[out] = set.velocity[i];
+            set.density[out] = set.density[i];
+            set.pressure[out] = set.pressure[i];
+            set.mass[out] = set.mass[i];
+            set.kind[out] = set.kind[i];
+            set.id[out] = set.id[i];
+            for (auto& [name, f] : set.scalarFields) f[out] = f[i];
+            for (auto& [name, f] : set.vectorFields) f[out] = f[i];
+        }
+        ++out;
+    }
+    set.position.resize(out);
+    set.velocity.resize(out);
+    set.density.resize(out);
+    set.pressure.resize(out);
+    set.mass.resize(out);
+    set.kind.resize(out);
+    set.id.resize(out);
+    for (auto& [name, f] : set.scalarFields) f.resize(out);
+    for (auto& [name, f] : set.vectorFields) f.resize(out);
+}
+
+template <int D> std::size_t migrate(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set)
+{
+    const int self = comm.rank();
+    std::vector<std::vector<std::size_t>> leaving(std::size_t(comm.size()));
+    std::vector<std::uint8_t> keep(set.size(), 1);
+    std::size_t left = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        const int owner = decomposition.owner(set.position[i]);
+        if (owner == self) continue;
+        leaving[std::size_t(owner)].push_back(i);
+        keep[i] = 0;
+        ++left;
+    }
+    if (!comm.parallel()) return 0;
+    std::vector<std::vector<char>> outgoing(std::size_t(comm.size()));
+    for (std::size_t r = 0; r < outgoing.size(); ++r)
+        if (!leaving[r].empty()) outgoing[r] = packParticles<D>(set, leaving[r]);
+    const auto incoming = comm.exchange(outgoing);
+    keepParticles<D>(set, keep);
+    for (const auto& bytes : incoming) unpackParticles<D>(set, bytes);
+    return left;
+}
+
+void HaloPlan::resolve(const std::vector<std::int64_t>& ids)
+{
+    std::unordered_map<std::int64_t, std::size_t> where;
+    where.reserve(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) where.emplace(ids[i], i);
+    auto indices = [&](const std::vector<std::vector<std::int64_t>>& from, std::vector<std::vector<std::size_t>>& to) {
+        to.assign(from.size(), {});
+        for (std::size_t r = 0; r < from.size(); ++r) {
+            to[r].reserve(from[r].size());
+            for (std::int64_t id : from[r]) {
+                const auto it = where.find(id);
+                if (it == where.end()) throw Error("halo: particle id " + std::to_string(id) + " is not on this rank");
+                to[r].push_back(it->second);
+            }
+        }
+    };
+    indices(sendIds, sendIndex_);
+    indices(receiveIds, receiveIndex_);
+}
+
+std::size_t HaloPlan::copiesReceived() const
+{
+    std::size_t n = 0;
+    for (const auto& r : receiveIds) n += r.size();
+    return n;
+}
+
+std::size_t HaloPlan::copiesSent() const
+{
+    std::size_t n = 0;
+    for (const auto& r : sendIds) n += r.size();
+    return n;
+}
+
+template <int D>
+HaloPlan appendHalo(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set, double width)
+{
+    const auto ranks = std::size_t(comm.size());
+    HaloPlan plan;
+    plan.sendIds.assign(ranks, {});
+    plan.receiveIds.assign(ranks, {});
+    std::vector<std::vector<std::size_t>> copies(ranks);
+    std::vector<int> near;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        decomposition.ranksNear(set.position[i], width, comm.rank(), near);
+        for (int r : near) {
+            copies[std::size_t(r)].push_back(i);
+            plan.sendIds[std::size_t(r)].push_back(set.id[i]);
+        }
+    }
+    std::vector<std::vector<char>> outgoing(ranks);
+    for (std::size_t r = 0; r < ranks; ++r)
+        if (!copies[r].empty()) outgoing[r] = packParticles<D>(set, copies[r]);
+    const auto incoming = comm.exchange(outgoing);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        if (int(r) == comm.rank()) continue;
+        const std::size_t first = set.size();
+        unpackParticles<D>(set, incoming[r]);
+        for (std::size_t i = first; i < set.size(); ++i) plan.receiveIds[r].push_back(set.id[i]);
+    }
+    plan.resolve(set.id);
+    return plan;
+}
+
+template <int D> void updateHalo(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set, HaloFields fields)
+{
+    const auto ranks = std::size_t(comm.size());
+    std::vector<std::vector<char>> outgoing(ranks);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        if (plan.sendIndex()[r].empty()) continue;
+        putHeader<D>(set, outgoing[r]);
+        for (std::size_t i : plan.sendIndex()[r]) packFields<D>(set, i, fields, outgoing[r]);
+    }
+    const auto incoming = comm.exchange(outgoing);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        if (int(r) == comm.rank() || incoming[r].empty()) continue;
+        std::size_t at = 0;
+        const NamedSlots slots = takeHeader<D>(set, incoming[r], at);
+        for (std::size_t i : plan.receiveIndex()[r]) unpackFields<D>(set, i, fields, slots, incoming[r], at);
+        if (at != incoming[r].size()) throw Error("halo update: rank " + std::to_string(r) + " sent another number of values than planned");
+    }
+}
+
+#define SPH_EXCHANGE(D)                                                                                                \
+    template std::vector<char> packParticles<D>(const ParticleSet<D>&, const std::vector<std::size_t>&);              \
+    template void unpackParticles<D>(ParticleSet<D>&, const std::vector<char>&);                                      \
+    template std::size_t migrate<D>(const Communicator&, const Decomposition<D>&, ParticleSet<D>&);                   \
+    template HaloPlan appendHalo<D>(const Communicator&, const Decomposition<D>&, ParticleSet<D>&, double);           \
+    template void updateHalo<D>(const Communicator&, const HaloPlan&, ParticleSet<D>&, HaloFields);                   \
+    template void keepParticles<D>(ParticleSet<D>&, const std::vector<std::uint8_t>&);
+SPH_EXCHANGE(2)
+SPH_EXCHANGE(3)
+#undef SPH_EXCHANGE
+
+} // namespace sph

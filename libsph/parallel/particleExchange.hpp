@@ -1,0 +1,62 @@
+// Particles between ranks (docs/parallel.md): migration to the owner of their position, and halo
+// copies, the particles of other ranks within a width of this rank's box, appended after this
+// rank's own and refreshed from their owners without moving anything else.
+#pragma once
+#include "core/particleSet.hpp"
+#include "parallel/communicator.hpp"
+#include "parallel/decomposition.hpp"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace sph {
+
+// The bytes of the particles `indices` of `set`: the names of its named fields, then every field
+// of each particle.
+template <int D> std::vector<char> packParticles(const ParticleSet<D>& set, const std::vector<std::size_t>& indices);
+// Appends the particles packed in `bytes` to `set` (a named field the set lacks is added, zero for
+// the particles it had).
+template <int D> void unpackParticles(ParticleSet<D>& set, const std::vector<char>& bytes);
+
+// Sends the particles whose owner (decomposition.owner of their position) is another rank to that
+// rank and appends the ones sent here: afterwards `set` holds exactly this rank's particles, its
+// own in their order, then the arrivals by rank. Returns how many left this rank. Collective.
+template <int D> std::size_t migrate(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set);
+
+// Which own particles went to which rank as halo copies, and which copies came from where, by id
+// (local indices change when the set is reordered; resolve() finds them again).
+class HaloPlan {
+public:
+    std::vector<std::vector<std::int64_t>> sendIds;      // [rank]: ids of own particles copied there
+    std::vector<std::vector<std::int64_t>> receiveIds;   // [rank]: ids of the copies from there
+    // Local indices of sendIds and receiveIds in `ids` (the set's id array, after any reorder).
+    void resolve(const std::vector<std::int64_t>& ids);
+    [[nodiscard]] const std::vector<std::vector<std::size_t>>& sendIndex() const { return sendIndex_; }
+    [[nodiscard]] const std::vector<std::vector<std::size_t>>& receiveIndex() const { return receiveIndex_; }
+    [[nodiscard]] std::size_t copiesReceived() const;
+    [[nodiscard]] std::size_t copiesSent() const;
+
+private:
+    std::vector<std::vector<std::size_t>> sendIndex_, receiveIndex_;
+};
+
+// Appends to every rank's `set` (of its own particles only) copies of the other ranks' particles
+// closer than `width` to its box (nearest periodic image). Collective. The plan is resolved for
+// the set as it is on return (own particles first, then the copies by rank).
+template <int D>
+HaloPlan appendHalo(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set, double width);
+
+// The fields a halo update carries.
+enum class HaloFields : unsigned { state = 1u, pressure = 2u, named = 4u };
+constexpr HaloFields operator|(HaloFields a, HaloFields b) { return HaloFields(unsigned(a) | unsigned(b)); }
+constexpr bool has(HaloFields set, HaloFields f) { return (unsigned(set) & unsigned(f)) != 0; }
+
+// Overwrites every halo copy with its owner's current values (state: position, velocity,
+// density; pressure; named: every named field). The plan must be resolved for the set's order.
+template <int D> void updateHalo(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set, HaloFields fields);
+
+// Removes the halo copies: keeps the particles whose index `keep` marks (own particles), in order.
+template <int D> void keepParticles(ParticleSet<D>& set, const std::vector<std::uint8_t>& keep);
+
+} // namespace sph

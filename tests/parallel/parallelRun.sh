@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# sphFoam -parallel against the serial run (docs/parallel.md): the same case run serially and on
+# 1, 2, 3 or 4 MPI ranks (oversubscribed) must write the same particles bit for bit (h5diff finds no
+# difference) and the same probe values; a restart of a parallel run on another rank count
+# continues the serial run exactly; refused input and Ctrl-C end every rank.
+# usage: parallelRun.sh BIN SOURCE WORK CHECK
+#   CHECK: damBreak heave periodic conservation damBreak3D restart faults
+set -euo pipefail
+bin=$(cd "$1" && pwd) source=$(cd "$2" && pwd) work=$(mkdir -p "$3" && cd "$3" && pwd) check=$4
+export PATH="$bin:$PATH" OMP_NUM_THREADS=1
+mpirun=${MPIEXEC:-mpiexec}
+dir=$work/$check
+rm -rf "$dir" && mkdir -p "$dir" && cd "$dir"
+fail() { echo "FAIL $check: $*" >&2; exit 1; }
+
+# setup NAME TUTORIAL [caseSetup -set ...]: the tutorial's dictionaries and its 0 folder.
+setup() {
+    local name=$1 tutorial=$2; shift 2
+    cp -r "$source/tutorials/$tutorial" "$name"
+    caseSetup -case "$name" -noVTK "$@" > "$name.caseSetup.log" 2>&1 || { cat "$name.caseSetup.log"; fail "caseSetup"; }
+}
+# run NAME RANKS [sphFoam args]: RANKS 0 is the serial run.
+run() {
+    local name=$1 ranks=$2; shift 2
+    if [ "$ranks" = 0 ]; then
+        sphFoam -case "$name" -noVTK "$@" > "$name.log" 2>&1 || { tail -n 20 "$name.log"; fail "serial run of $name"; }
+    else
+        timeout 300 "$mpirun" -n "$ranks" sphFoam -parallel -case "$name" -noVTK "$@" > "$name.log" 2>&1 ||
+            { tail -n 20 "$name.log"; fail "run of $name on $ranks ranks"; }
+    fi
+}
+# same A B TIME: the particles of time TIME are bit for bit those of the other run.
+same() {
+    h5diff "$1/$3/particles.h5" "$2/$3/particles.h5" > /dev/null ||
+        { h5diff "$1/$3/particles.h5" "$2/$3/particles.h5" | head -n 20 || true; fail "$2 differs from $1 at time $3"; }
+    echo "$2: the particles at time $3 are bit for bit those of $1"
+}
+# close A B FILE: every value of postProcessing FILE agrees to 1e-12 of its column's largest value,
+# plus 1e-14 for the columns that are round-off themselves (the wall power of a periodic box, a
+# mass error): sums over particles are added rank by rank, round-off apart the serial run's.
+close() {
+    "$source/etc/python" - "$1/postProcessing/$3" "$2/postProcessing/$3" <<'PY' || fail "$2/postProcessing/$3 differs from $1's"
+import sys
+import numpy as np
+a, b = np.loadtxt(sys.argv[1], ndmin=2), np.loadtxt(sys.argv[2], ndmin=2)
+if a.shape != b.shape:
+    sys.exit("%s has %s values, %s has %s" % (sys.argv[1], a.shape, sys.argv[2], b.shape))
+excess = (np.abs(a - b) / (1e-12 * np.abs(a).max(axis=0) + 1e-14)).max()
+print("%s: largest difference %.2g of the allowed (1e-12 of the column's largest value + 1e-14)" % (sys.argv[2], excess))
+sys.exit(0 if excess <= 1.0 else 1)
+PY
+}
+# compare TUTORIAL TIME "RANKS..." [args]: the serial run and one run per rank count.
+compare() {
+    local tutorial=$1 time=$2 ranks=$3; shift 3
+    setup serial "$tutorial" "${SETUP[@]}"
+    if declare -F setupHook > /dev/null; then setupHook; fi
+    for n in $ranks; do cp -r serial "np$n"; done
+    run serial 0 "$@"
+    for n in $ranks; do
+        run "np$n" "$n" "$@"
+        grep -q "^Parallel: $n ranks" "np$n.log" || [ "$n" = 1 ] || fail "np$n.log has no 'Parallel: $n ranks' line"
+        same serial "np$n" "$time"
+    done
+}
+
+case $check in
+    damBreak)
+        # Rank boundaries through the water column, its free surface, the floor and the corners;
+        # the probe on the far wall.
+        # The probe on the far wall and the front (the largest x of the fluid) are the serial
+        # run's bit for bit: each is taken on the rank that has all the particles concerned.
+        SETUP=(-set dx=0.02)
+        setupHook() { sed -i 's/^\(    wallProbe .*\)$/\1\n    front { type front; direction (1 0); }/' serial/system/controlDict; }
+        compare damBreak2D 0.1 "1 2 4" -set endTime=0.1 -set writeInterval=0.05
+        for n in 1 2 4; do
+            for f in wallProbe/0/wallProbe.dat front/0/front.dat; do
+                cmp "serial/postProcessing/$f" "np$n/postProcessing/$f" || fail "$f on $n ranks differs from the serial run's"
+            done
+        done
+        steps=$(awk '/^End: / { print $2 }' np4.log)
+        [ "${steps:-0}" -ge 100 ] || fail "np4 took ${steps:-no} steps, expected at least 100"
+        ;;
+    heave)
+        # The tank's motion, the free surface, shifting and the hybrid gradient (deltaStarSPH),
+        # across rank boundaries that move with the sloshing (rebalancing).
+        # The energy budget: its sums are added rank by rank.
+        SETUP=(-set dx=0.002)
+        compare heaveSloshing2D 0.006 "2 3" -set endTime=0.006 -set writeInterval=0.006 -set model=deltaStarSPH
+        for n in 2 3; do close serial "np$n" energy/0/energy.dat; done
+        ;;
+    periodic)
+        # Two periodic axes: halo copies across the periodic boundaries.
+        SETUP=(-set dx=0.05)
+        compare taylorGreen2D 0.2 "2 4" -set endTime=0.2 -set writeInterval=0.2
+        for n in 2 4; do close serial "np$n" energy/0/energy.dat; done
+        ;;
+    conservation)
+        # The still tank with its conservation totals.
+        SETUP=(-set dx=0.1)
+        compare hydrostatic2D 0.5 "2" -set endTime=0.5 -set writeInterval=0.5
+        close serial np2 conservation/0/conservation.dat
+        ;;
+    damBreak3D)
+        SETUP=(-set dx=0.04)
+        compare damBreak3D 0.02 "2" -set endTime=0.02 -set writeInterval=0.02
+        ;;
+    restart)
+        # 2 ranks to t = 0.05, then on to 0.1 on 1 rank (serially) and on 3 ranks: both are the
+        # serial run's continuation.
+        setup serial damBreak2D -set dx=0.02
+        cp -r serial np2
+        run serial 0 -set endTime=0.1 -set writeInterval=0.05
+        run np2 2 -set endTime=0.05 -set writeInterval=0.05
+        same serial np2 0.05
+        cp -r np2 np2then1 && cp -r np2 np2then3
+        run np2then1 0 -set endTime=0.1 -set writeInterval=0.05
+        run np2then3 3 -set endTime=0.1 -set writeInterval=0.05
+        same serial np2then1 0.1
+        same serial np2then3 0.1
+        ;;
+    faults)
+        # Refused input: one message, every rank ends, a non-zero exit, no hang.
+        setup refused heaveSloshing2D -set dx=0.005
+        status=0
+        timeout 120 "$mpirun" -n 2 sphFoam -parallel -case refused -noVTK -set model=noSuchModel > refused.log 2>&1 ||
+            status=$?
+        [ "$status" != 0 ] || fail "a parallel run with an unknown model exited 0"
+        [ "$status" != 124 ] || fail "the refused parallel run hung (killed by timeout)"
+        n=$(grep -c "^sphFoam: error.*noSuchModel" refused.log || true)
+        [ "$n" = 1 ] || { cat refused.log; fail "the unknown model is named $n times, expected once"; }
+        echo "refused: exit $status, one message: $(grep "^sphFoam: error" refused.log)"
+        # Ctrl-C on mpirun: every rank stops at the same step and the state is written.
+        setup stopped damBreak2D -set dx=0.01
+        status=0
+        timeout -s INT 6 "$mpirun" -n 2 sphFoam -parallel -case stopped -noVTK -set endTime=10 -set writeInterval=0.05 \
+            > stopped.log 2>&1 || status=$?
+        [ "$status" != 0 ] || fail "a run stopped by SIGINT exited 0"
+        sleep 1
+        mapfile -t folders < <(find stopped -maxdepth 1 -type d -regextype posix-extended -regex 'stopped/[0-9.eE+-]+' | sort -V)
+        last=${folders[-1]}
+        [ "${#folders[@]}" -ge 2 ] || { cat stopped.log; fail "no time folder written before or at the stop"; }
+        h5dump -H "$last/particles.h5" > /dev/null || fail "$last/particles.h5 does not open"
+        [ -z "$(find stopped -maxdepth 1 -name '.*staging*')" ] || fail "a staging folder was left"
+        echo "stopped: exit $status, ${#folders[@]} time folders, the last ($last) opens"
+        ;;
+    *) fail "unknown check '$check'" ;;
+esac
+echo "PASS $check"
