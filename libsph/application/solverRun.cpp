@@ -86,7 +86,7 @@ void printStartLines(const FluidSolver<D>& solver, const SolverSetup<D>& setup, 
         for (std::size_t i = 0; i < p.size(); ++i) ownFluid += ranks->owns(i) && p.kind[i] == Kind::fluid;
         const std::int64_t copies = comm.sum(std::int64_t(ranks->copies()));
         std::cout << "Parallel: " << comm.size() << " ranks (recursive coordinate bisection of the fluid), halo "
-                  << ranks->depth() << " supports deep, " << copies << " halo copies in all ("
+                  << "one support deep, " << copies << " halo copies in all ("
                   << double(copies) / double(solver.particleCount()) << " per particle), fluid particles per rank max/mean "
                   << imbalance(comm, ownFluid) << "\n";
     }
@@ -301,11 +301,14 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     if (const RankDistribution<D>* ranks = solver.ranks()) {
         // What the ranks sent each other: the halo copies, their refreshes and the reductions.
         const Communicator& c = ranks->comm();
-        const double perStep = double(Communicator::bytesSent()) / double(std::max<std::int64_t>(summary.steps, 1));
+        const double steps = double(std::max<std::int64_t>(summary.steps, 1));
+        const double perStep = double(Communicator::bytesSent()) / steps;
+        const double calls = double(Communicator::communicationRounds()) / steps;
         const std::int64_t copies = c.sum(std::int64_t(ranks->copies()));
         std::cout << "Parallel: " << c.size() << " ranks, " << copies << " halo copies at the end ("
-                  << double(copies) / double(solver.particleCount()) << " per particle), sent per step and rank: mean "
-                  << c.sum(perStep) / c.size() / 1e3 << " kB, max " << c.max(perStep) / 1e3 << " kB\n";
+                  << double(copies) / double(solver.particleCount()) << " per particle), " << calls
+                  << " rounds of messages per step, sent per step and rank: mean " << c.sum(perStep) / c.size() / 1e3
+                  << " kB, max " << c.max(perStep) / 1e3 << " kB\n";
     }
     // the summary lines come before "End:", the last line of the log (scripts look for it there)
     RunLog::wallGuard(summary);

@@ -465,4 +465,8 @@ template <int D> class CellList {
     std::array<Vec<D>, 64> shiftVector_;   // shiftVector_[code][a] = shiftOf(a, code)
 };
 
+// Compiled in cellList.cpp (the member templates, such as forEachNeighbour, where they are used).
+extern template class CellList<2>;
+extern template class CellList<3>;
+
 } // namespace sph

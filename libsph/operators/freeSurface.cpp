@@ -58,7 +58,7 @@ bool umbrellaCovered(std::size_t i, const Vec<D>& n, const StageFields<D>& f,
 template <int D>
 void detectFreeSurface(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
                        const CellList<D>& cells, const WendlandC2<D>& kernel, const std::vector<Mat<D>>& L,
-                       FreeSurfaceFields<D>& out)
+                       FreeSurfaceFields<D>& out, const HaloRefresh* halo)
 {
     if (L.size() != f.size || positions.size() != f.size) {
         throw Error("detectFreeSurface: " + std::to_string(f.size) + " particles but " +
@@ -118,7 +118,9 @@ void detectFreeSurface(const StageFields<D>& f, const std::vector<Vec<D>>& posit
     }
 
     // Pass 2 (step 4): band = not surface with a surface particle within 2h; inner = the rest with
-    // Gamma_i >= 0.95. Reads the surface flags of pass 1 only.
+    // Gamma_i >= 0.95. Reads the surface flags of pass 1 only (a parallel run's halo copies take
+    // their owners' flags first).
+    if (halo) (*halo)(out.surface);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
@@ -137,8 +139,10 @@ void detectFreeSurface(const StageFields<D>& f, const std::vector<Vec<D>>& posit
 }
 
 template void detectFreeSurface<2>(const StageFields<2>&, const std::vector<Vec<2>>&, const CellList<2>&,
-                                   const WendlandC2<2>&, const std::vector<Mat<2>>&, FreeSurfaceFields<2>&);
+                                   const WendlandC2<2>&, const std::vector<Mat<2>>&, FreeSurfaceFields<2>&,
+                                   const HaloRefresh*);
 template void detectFreeSurface<3>(const StageFields<3>&, const std::vector<Vec<3>>&, const CellList<3>&,
-                                   const WendlandC2<3>&, const std::vector<Mat<3>>&, FreeSurfaceFields<3>&);
+                                   const WendlandC2<3>&, const std::vector<Mat<3>>&, FreeSurfaceFields<3>&,
+                                   const HaloRefresh*);
 
 } // namespace sph

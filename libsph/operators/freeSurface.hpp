@@ -3,6 +3,7 @@
 #pragma once
 #include "kernel/wendlandC2.hpp"
 #include "neighbour/cellList.hpp"
+#include "stage/haloRefresh.hpp"
 #include "stage/stageFields.hpp"
 
 #include <cstdint>
@@ -49,6 +50,6 @@ template <int D> struct FreeSurfaceFields {
 template <int D>
 void detectFreeSurface(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
                        const CellList<D>& cells, const WendlandC2<D>& kernel, const std::vector<Mat<D>>& L,
-                       FreeSurfaceFields<D>& out);
+                       FreeSurfaceFields<D>& out, const HaloRefresh* halo = nullptr);
 
 } // namespace sph

@@ -14,7 +14,8 @@ namespace sph {
 
 namespace {
 bool sessionActive = false;
-std::uint64_t sent = 0;   // MPI calls come from one thread (funneled)
+std::uint64_t sent = 0;    // MPI calls come from one thread (funneled)
+std::uint64_t calls = 0;
 
 template <class T> std::vector<T> combine(const std::vector<T>& gathered, std::size_t count, int ranks, bool takeMax)
 {
@@ -30,6 +31,7 @@ template <class T> std::vector<T> combine(const std::vector<T>& gathered, std::s
 
 bool MpiSession::available() { return SPH_WITH_MPI != 0; }
 std::uint64_t Communicator::bytesSent() { return sent; }
+std::uint64_t Communicator::communicationRounds() { return calls; }
 bool MpiSession::active() { return sessionActive; }
 
 #if SPH_WITH_MPI
@@ -67,6 +69,7 @@ std::vector<double> Communicator::allGather(const std::vector<double>& values) c
     if (!world_) return values;
     std::vector<double> out(values.size() * static_cast<std::size_t>(size_));
     sent += values.size() * sizeof(double) * std::uint64_t(size_ - 1);
+    ++calls;
     MPI_Allgather(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, out.data(), static_cast<int>(values.size()),
                   MPI_DOUBLE, MPI_COMM_WORLD);
     return out;
@@ -77,6 +80,7 @@ std::vector<std::int64_t> Communicator::allGather(const std::vector<std::int64_t
     if (!world_) return values;
     std::vector<std::int64_t> out(values.size() * static_cast<std::size_t>(size_));
     sent += values.size() * sizeof(std::int64_t) * std::uint64_t(size_ - 1);
+    ++calls;
     MPI_Allgather(values.data(), static_cast<int>(values.size()), MPI_INT64_T, out.data(),
                   static_cast<int>(values.size()), MPI_INT64_T, MPI_COMM_WORLD);
     return out;
@@ -94,6 +98,7 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
         sendCounts[r] = static_cast<int>(outgoing[r].size());
         if (int(r) != rank_) sent += outgoing[r].size();
     }
+    ++calls;
     MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
     std::vector<char> send, recv;
     int sendTotal = 0, recvTotal = 0;
@@ -106,6 +111,7 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
     send.reserve(static_cast<std::size_t>(sendTotal));
     for (const auto& b : outgoing) send.insert(send.end(), b.begin(), b.end());
     recv.resize(static_cast<std::size_t>(recvTotal));
+    ++calls;
     MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_CHAR, recv.data(), recvCounts.data(),
                   recvOffsets.data(), MPI_CHAR, MPI_COMM_WORLD);
     std::vector<std::vector<char>> incoming(n);
@@ -114,13 +120,47 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
     return incoming;
 }
 
+std::vector<std::vector<char>> Communicator::exchangeKnown(const std::vector<std::vector<char>>& outgoing,
+                                                          const std::vector<std::size_t>& incomingBytes) const
+{
+    if (static_cast<int>(outgoing.size()) != size_ || static_cast<int>(incomingBytes.size()) != size_)
+        throw Error("Communicator::exchangeKnown: " + std::to_string(outgoing.size()) + " buffers and " +
+                    std::to_string(incomingBytes.size()) + " sizes for " + std::to_string(size_) + " ranks");
+    if (!world_) return outgoing;
+    const auto n = static_cast<std::size_t>(size_);
+    std::vector<std::vector<char>> incoming(n);
+    std::vector<MPI_Request> requests;
+    requests.reserve(2 * n);
+    constexpr int tag = 27;
+    for (std::size_t r = 0; r < n; ++r) {
+        if (int(r) == rank_ || incomingBytes[r] == 0) continue;
+        incoming[r].resize(incomingBytes[r]);
+        requests.emplace_back();
+        MPI_Irecv(incoming[r].data(), static_cast<int>(incomingBytes[r]), MPI_CHAR, int(r), tag, MPI_COMM_WORLD,
+                  &requests.back());
+    }
+    for (std::size_t r = 0; r < n; ++r) {
+        if (int(r) == rank_ || outgoing[r].empty()) continue;
+        sent += outgoing[r].size();
+        requests.emplace_back();
+        MPI_Isend(outgoing[r].data(), static_cast<int>(outgoing[r].size()), MPI_CHAR, int(r), tag, MPI_COMM_WORLD,
+                  &requests.back());
+    }
+    ++calls;
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    incoming[std::size_t(rank_)] = outgoing[std::size_t(rank_)];
+    return incoming;
+}
+
 std::vector<char> Communicator::broadcast(std::vector<char> bytes, int root) const
 {
     if (!world_) return bytes;
     long long size = static_cast<long long>(bytes.size());
+    ++calls;
     MPI_Bcast(&size, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
     bytes.resize(static_cast<std::size_t>(size));
     if (rank_ == root) sent += bytes.size() * std::uint64_t(size_ - 1);
+    ++calls;
     MPI_Bcast(bytes.data(), static_cast<int>(size), MPI_CHAR, root, MPI_COMM_WORLD);
     return bytes;
 }
@@ -132,6 +172,7 @@ std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& byt
     int count = static_cast<int>(bytes.size());
     if (rank_ != root) sent += bytes.size();
     std::vector<int> counts(n), offsets(n);
+    ++calls;
     MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, root, MPI_COMM_WORLD);
     std::vector<char> all;
     int total = 0;
@@ -142,6 +183,7 @@ std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& byt
         }
         all.resize(static_cast<std::size_t>(total));
     }
+    ++calls;
     MPI_Gatherv(bytes.data(), count, MPI_CHAR, all.data(), counts.data(), offsets.data(), MPI_CHAR, root, MPI_COMM_WORLD);
     std::vector<std::vector<char>> out;
     if (rank_ != root) return out;
@@ -152,7 +194,9 @@ std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& byt
 
 void Communicator::barrier() const
 {
-    if (world_) MPI_Barrier(MPI_COMM_WORLD);
+    if (!world_) return;
+    ++calls;
+    MPI_Barrier(MPI_COMM_WORLD);
 }
 
 void Communicator::abort(int code) const
@@ -181,6 +225,11 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
     if (outgoing.size() != 1)
         throw Error("Communicator::exchange: " + std::to_string(outgoing.size()) + " buffers for 1 rank");
     return outgoing;
+}
+std::vector<std::vector<char>> Communicator::exchangeKnown(const std::vector<std::vector<char>>& outgoing,
+                                                          const std::vector<std::size_t>&) const
+{
+    return exchange(outgoing);
 }
 std::vector<char> Communicator::broadcast(std::vector<char> bytes, int) const { return bytes; }
 std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& bytes, int) const { return {bytes}; }

@@ -40,14 +40,20 @@ public:
     // Personalised all-to-all of bytes: outgoing[r] goes to rank r (outgoing.size() == size());
     // returns incoming[r], what rank r sent to this rank.
     [[nodiscard]] std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& outgoing) const;
+    // The same when each rank knows what it receives (incomingBytes[r] from rank r): point to point
+    // with the ranks that send or receive something only, one round.
+    [[nodiscard]] std::vector<std::vector<char>> exchangeKnown(const std::vector<std::vector<char>>& outgoing,
+                                                              const std::vector<std::size_t>& incomingBytes) const;
     // Rank `root`'s bytes on every rank.
     [[nodiscard]] std::vector<char> broadcast(std::vector<char> bytes, int root) const;
     // Every rank's bytes on rank `root` (empty elsewhere), in rank order.
     [[nodiscard]] std::vector<std::vector<char>> gather(const std::vector<char>& bytes, int root) const;
 
     void barrier() const;
-    // Bytes this process has sent to other ranks so far (every collective above).
+    // Bytes this process has sent to other ranks so far, and its rounds of communication (each
+    // collective and each exchangeKnown one).
     [[nodiscard]] static std::uint64_t bytesSent();
+    [[nodiscard]] static std::uint64_t communicationRounds();
     // Ends every rank of the job with `code` (an error that the other ranks cannot see).
     [[noreturn]] void abort(int code) const;
 

@@ -213,6 +213,24 @@ void HaloPlan::resolve(const std::vector<std::int64_t>& ids)
     indices(receiveIds, receiveIndex_);
 }
 
+void HaloPlan::reordered(const std::vector<std::size_t>& order)
+{
+    std::vector<std::size_t> inverse(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) inverse[order[k]] = k;
+    for (auto* lists : {&sendIndex_, &receiveIndex_})
+        for (auto& list : *lists)
+            for (std::size_t& i : list) {
+                if (i >= inverse.size()) throw Error("halo: a reordering of " + std::to_string(order.size()) + " particles misses index " + std::to_string(i));
+                i = inverse[i];
+            }
+}
+
+void HaloPlan::setIndices(std::vector<std::vector<std::size_t>> send, std::vector<std::vector<std::size_t>> receive)
+{
+    sendIndex_ = std::move(send);
+    receiveIndex_ = std::move(receive);
+}
+
 std::size_t HaloPlan::copiesReceived() const
 {
     std::size_t n = 0;
@@ -247,13 +265,17 @@ HaloPlan appendHalo(const Communicator& comm, const Decomposition<D>& decomposit
     for (std::size_t r = 0; r < ranks; ++r)
         if (!copies[r].empty()) outgoing[r] = packParticles<D>(set, copies[r]);
     const auto incoming = comm.exchange(outgoing);
+    std::vector<std::vector<std::size_t>> received(ranks);
     for (std::size_t r = 0; r < ranks; ++r) {
         if (int(r) == comm.rank()) continue;
         const std::size_t first = set.size();
         unpackParticles<D>(set, incoming[r]);
-        for (std::size_t i = first; i < set.size(); ++i) plan.receiveIds[r].push_back(set.id[i]);
+        for (std::size_t i = first; i < set.size(); ++i) {
+            plan.receiveIds[r].push_back(set.id[i]);
+            received[r].push_back(i);
+        }
     }
-    plan.resolve(set.id);
+    plan.setIndices(std::move(copies), std::move(received));
     return plan;
 }
 
@@ -276,13 +298,80 @@ template <int D> void updateHalo(const Communicator& comm, const HaloPlan& plan,
     }
 }
 
+template <int D> void updateHaloState(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set)
+{
+    constexpr std::size_t values = 2 * D + 1, bytes = values * sizeof(double);
+    const auto ranks = std::size_t(comm.size());
+    std::vector<std::vector<char>> outgoing(ranks);
+    std::vector<std::size_t> expected(ranks);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        expected[r] = plan.receiveIndex()[r].size() * bytes;
+        outgoing[r].resize(plan.sendIndex()[r].size() * bytes);
+        char* out = outgoing[r].data();
+        for (std::size_t i : plan.sendIndex()[r]) {
+            double v[values];
+            for (int a = 0; a < D; ++a) {
+                v[a] = set.position[i][a];
+                v[D + a] = set.velocity[i][a];
+            }
+            v[2 * D] = set.density[i];
+            std::memcpy(out, v, bytes);
+            out += bytes;
+        }
+    }
+    const auto incoming = comm.exchangeKnown(outgoing, expected);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        if (int(r) == comm.rank()) continue;
+        const char* in = incoming[r].data();
+        for (std::size_t i : plan.receiveIndex()[r]) {
+            double v[values];
+            std::memcpy(v, in, bytes);
+            in += bytes;
+            for (int a = 0; a < D; ++a) {
+                set.position[i][a] = v[a];
+                set.velocity[i][a] = v[D + a];
+            }
+            set.density[i] = v[2 * D];
+        }
+    }
+}
+
+void updateHaloValues(const Communicator& comm, const HaloPlan& plan, void* values, std::size_t bytes)
+{
+    auto* data = static_cast<char*>(values);
+    const auto ranks = std::size_t(comm.size());
+    std::vector<std::vector<char>> outgoing(ranks);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        outgoing[r].resize(plan.sendIndex()[r].size() * bytes);
+        char* out = outgoing[r].data();
+        for (std::size_t i : plan.sendIndex()[r]) {
+            std::memcpy(out, data + i * bytes, bytes);
+            out += bytes;
+        }
+    }
+    std::vector<std::size_t> expected(ranks);
+    for (std::size_t r = 0; r < ranks; ++r) expected[r] = plan.receiveIndex()[r].size() * bytes;
+    const auto incoming = comm.exchangeKnown(outgoing, expected);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        if (int(r) == comm.rank()) continue;
+        if (incoming[r].size() != plan.receiveIndex()[r].size() * bytes)
+            throw Error("halo update: rank " + std::to_string(r) + " sent another number of values than planned");
+        const char* in = incoming[r].data();
+        for (std::size_t i : plan.receiveIndex()[r]) {
+            std::memcpy(data + i * bytes, in, bytes);
+            in += bytes;
+        }
+    }
+}
+
 #define SPH_EXCHANGE(D)                                                                                                \
     template std::vector<char> packParticles<D>(const ParticleSet<D>&, const std::vector<std::size_t>&);              \
     template void unpackParticles<D>(ParticleSet<D>&, const std::vector<char>&);                                      \
     template std::size_t migrate<D>(const Communicator&, const Decomposition<D>&, ParticleSet<D>&);                   \
     template HaloPlan appendHalo<D>(const Communicator&, const Decomposition<D>&, ParticleSet<D>&, double);           \
     template void updateHalo<D>(const Communicator&, const HaloPlan&, ParticleSet<D>&, HaloFields);                   \
-    template void keepParticles<D>(ParticleSet<D>&, const std::vector<std::uint8_t>&);
+    template void keepParticles<D>(ParticleSet<D>&, const std::vector<std::uint8_t>&);                              \
+    template void updateHaloState<D>(const Communicator&, const HaloPlan&, ParticleSet<D>&);
 SPH_EXCHANGE(2)
 SPH_EXCHANGE(3)
 #undef SPH_EXCHANGE

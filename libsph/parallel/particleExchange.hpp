@@ -32,6 +32,10 @@ public:
     std::vector<std::vector<std::int64_t>> receiveIds;   // [rank]: ids of the copies from there
     // Local indices of sendIds and receiveIds in `ids` (the set's id array, after any reorder).
     void resolve(const std::vector<std::int64_t>& ids);
+    // The same after the set was reordered by `order` (new k takes old order[k]): O(n), no ids.
+    void reordered(const std::vector<std::size_t>& order);
+    // The plan's indices as appendHalo made them (own particles kept in place, copies appended).
+    void setIndices(std::vector<std::vector<std::size_t>> send, std::vector<std::vector<std::size_t>> receive);
     [[nodiscard]] const std::vector<std::vector<std::size_t>>& sendIndex() const { return sendIndex_; }
     [[nodiscard]] const std::vector<std::vector<std::size_t>>& receiveIndex() const { return receiveIndex_; }
     [[nodiscard]] std::size_t copiesReceived() const;
@@ -55,6 +59,13 @@ constexpr bool has(HaloFields set, HaloFields f) { return (unsigned(set) & unsig
 // Overwrites every halo copy with its owner's current values (state: position, velocity,
 // density; pressure; named: every named field). The plan must be resolved for the set's order.
 template <int D> void updateHalo(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set, HaloFields fields);
+
+// Position, velocity and density alone (what an RK stage changes): the sizes known from the plan,
+// one round of messages to the ranks concerned.
+template <int D> void updateHaloState(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set);
+
+// The same for one array of `bytes`-byte elements, one per local particle (trivially copyable).
+void updateHaloValues(const Communicator& comm, const HaloPlan& plan, void* values, std::size_t bytes);
 
 // Removes the halo copies: keeps the particles whose index `keep` marks (own particles), in order.
 template <int D> void keepParticles(ParticleSet<D>& set, const std::vector<std::uint8_t>& keep);

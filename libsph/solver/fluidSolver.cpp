@@ -62,10 +62,9 @@ FluidSolver<D>::FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std:
     for (std::size_t i = 0; i < set_.size(); ++i)
         if (set_.kind[i] == Kind::wall) set_.velocity[i].setZero();   // walls rest in the tank frame
     if (comm.parallel()) {
-        const int depth = RankDistribution<D>::haloDepth(model_->needs());
-        const double width = depth * kernel_.support() * (1.0 + candidateSkin);
-        ranks_ = std::make_unique<RankDistribution<D>>(comm, Box<D>{setup_.boxLo, setup_.boxHi}, setup_.periodic, width,
-                                                       depth);
+        // The copies within the support, with the candidate list's skin for the step's motion.
+        const double width = kernel_.support() * (1.0 + candidateSkin);
+        ranks_ = std::make_unique<RankDistribution<D>>(comm, Box<D>{setup_.boxLo, setup_.boxHi}, setup_.periodic, width);
         ranks_->distribute(set_);
     }
     rebuildNeighbours();
@@ -74,12 +73,15 @@ FluidSolver<D>::FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std:
 
 template <int D> void FluidSolver<D>::resizeStageStorage()
 {
+    // Every array is written before it is read in a step (the fluid mask at the rebuild, the rest
+    // in each stage), so a parallel run's changing size keeps the allocations.
     const std::size_t n = set_.size();
     if (rates_.drhodt.size() == n) return;
-    viscousVelocity_.assign(n, Vec<D>::Zero());
-    volume_.assign(n, 0.0);
-    fluidMask_.assign(n, 0.0);
-    rates_.resize(n);
+    viscousVelocity_.resize(n, Vec<D>::Zero());
+    volume_.resize(n, 0.0);
+    fluidMask_.resize(n, 0.0);
+    rates_.dudt.resize(n, Vec<D>::Zero());
+    rates_.drhodt.resize(n, 0.0);
     r0_.resize(n);
     u0_.resize(n);
     rho0_.resize(n);
@@ -141,6 +143,7 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
         viscousVelocity_[i] = set_.velocity[i];
     }
     fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, fluid, gWall, setup_.wallVelocity);
+    refreshWallCopies();
     for (std::size_t i = 0; i < n; ++i) volume_[i] = set_.mass[i] / set_.density[i];
 
     StageFields<D>& f = stageFields_;
@@ -320,6 +323,17 @@ template <int D> void FluidSolver<D>::refreshDerivedFields()
     }
     fillWalls<D>(set_, viscousVelocity_, activeWalls_, cells_, kernel_, setup_.fluid, setup_.fluid.g - frameAcceleration(time_),
                  setup_.wallVelocity);
+    refreshWallCopies();
+}
+
+template <int D> void FluidSolver<D>::refreshWallCopies()
+{
+    // The wall filling reads the fluid near each wall particle: a wall copy at the halo's edge
+    // takes its owner's values.
+    if (!ranks_) return;
+    (*ranks_)(set_.pressure);
+    (*ranks_)(set_.density);
+    (*ranks_)(viscousVelocity_);
 }
 
 template <int D> void FluidSolver<D>::sortById()

@@ -120,6 +120,7 @@ public:
 private:
     void rebuildNeighbours();
     void resizeStageStorage();
+    void refreshWallCopies();
     [[nodiscard]] bool owns(std::size_t i) const { return !ranks_ || ranks_->owns(i); }
     [[nodiscard]] double largestOwn(double local) const { return ranks_ ? ranks_->comm().max(local) : local; }
     void evaluate(double t, int stage, double dt);   // rates_ at the current state (RK stage, step)

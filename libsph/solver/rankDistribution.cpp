@@ -19,19 +19,10 @@ template <int D> std::vector<double> fluidWeights(const ParticleSet<D>& set, std
 
 } // namespace
 
-template <int D> int RankDistribution<D>::haloDepth(Needs needs)
-{
-    if (has(needs, Needs::shifting)) return 4;
-    const Needs prePass = Needs::renormalisation | Needs::densityGradient | Needs::velocityGradient |
-                          Needs::eddyViscosity | Needs::hybridFlags | Needs::adaptiveDiffusivity;
-    return has(needs, prePass) ? 3 : 2;
-}
-
 template <int D>
 RankDistribution<D>::RankDistribution(const Communicator& comm, const Box<D>& domain, const std::array<bool, D>& periodic,
-                                      double haloWidth, int depth)
-    : comm_(comm), domain_(domain), periodic_(periodic), haloWidth_(haloWidth), depth_(depth),
-      decomposition_(domain, periodic)
+                                      double haloWidth)
+    : comm_(comm), domain_(domain), periodic_(periodic), haloWidth_(haloWidth), decomposition_(domain, periodic)
 {
 }
 
@@ -82,12 +73,18 @@ template <int D> void RankDistribution<D>::addCopies(ParticleSet<D>& set)
 template <int D> void RankDistribution<D>::reordered(const ParticleSet<D>& set, const std::vector<std::size_t>& order)
 {
     permute(own_, order);
-    plan_.resolve(set.id);
+    plan_.reordered(order);
+    (void)set;
 }
 
 template <int D> void RankDistribution<D>::refreshCopies(ParticleSet<D>& set) const
 {
-    updateHalo<D>(comm_, plan_, set, HaloFields::state);
+    updateHaloState<D>(comm_, plan_, set);
+}
+
+template <int D> void RankDistribution<D>::refresh(void* values, std::size_t bytes) const
+{
+    updateHaloValues(comm_, plan_, values, bytes);
 }
 
 template <int D> ParticleSet<D> RankDistribution<D>::gather(const ParticleSet<D>& set, int root) const

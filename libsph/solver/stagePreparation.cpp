@@ -64,6 +64,10 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         f.renormalisation = renormalisation_.data();
         if (wantDensity) f.densityGradient = densityGradient_.data();
         if (wantVelocity) f.velocityGradient = velocityGradient_.data();
+        // The pair loop reads a neighbour's gradients, and the eddy viscosity and diffusivity below
+        // come from the velocity gradient: the halo copies take their owners' gradients.
+        if (ranks && wantDensity) (*ranks)(densityGradient_);
+        if (ranks && wantVelocity) (*ranks)(velocityGradient_);
     }
     if (wantEddy) {
         // LES closure (docs/theory.md "LES closure"): nu_T,i = (Cs l)^2 ||D_i||; walls 0.
@@ -79,7 +83,7 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
     }
     if (wantSurface) {
         if (detectSurface || freeSurface_.surface.size() != n) {
-            detectFreeSurface<D>(f, set.position, cells, kernel, renormalisation_, freeSurface_);
+            detectFreeSurface<D>(f, set.position, cells, kernel, renormalisation_, freeSurface_, ranks);
             std::vector<double>& flag = set.scalarFields["freeSurface"];
             flag.resize(n);
             for (std::size_t i = 0; i < n; ++i) flag[i] = freeSurface_.surface[i];
@@ -92,6 +96,7 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         std::vector<Vec<D>>& du = set.vectorFields["shiftingVelocity"];
         shiftingVelocityFromSums<D>(f, shiftSums_, constants.shifting.lengthOverH * kernel.h(), uMax,
                                     freeSurface_.surface.data(), freeSurface_.band.data(), freeSurface_.normal.data(), du);
+        if (ranks) (*ranks)(du);   // the ALE terms read a neighbour's shift
         f.shiftingVelocity = du.data();
     }
 }
