@@ -77,37 +77,26 @@ template <int D> NamedSlots takeHeader(ParticleSet<D>& set, const std::vector<ch
     return slots;
 }
 
-template <int D> void packFields(const ParticleSet<D>& set, std::size_t i, HaloFields fields, std::vector<char>& b)
+template <int D> void packFields(const ParticleSet<D>& set, std::size_t i, std::vector<char>& b)
 {
-    if (has(fields, HaloFields::state)) {
-        putVec<D>(b, set.position[i]);
-        putVec<D>(b, set.velocity[i]);
-        put(b, set.density[i]);
-    }
-    if (has(fields, HaloFields::pressure)) put(b, set.pressure[i]);
-    if (has(fields, HaloFields::named)) {
-        for (const auto& [name, f] : set.scalarFields) put(b, f[i]);
-        for (const auto& [name, f] : set.vectorFields) putVec<D>(b, f[i]);
-    }
+    putVec<D>(b, set.position[i]);
+    putVec<D>(b, set.velocity[i]);
+    put(b, set.density[i]);
+    put(b, set.pressure[i]);
+    for (const auto& [name, f] : set.scalarFields) put(b, f[i]);
+    for (const auto& [name, f] : set.vectorFields) putVec<D>(b, f[i]);
 }
 
 template <int D>
-void unpackFields(ParticleSet<D>& set, std::size_t i, HaloFields fields, const NamedSlots& slots,
-                  const std::vector<char>& b, std::size_t& at)
+void unpackFields(ParticleSet<D>& set, std::size_t i, const NamedSlots& slots, const std::vector<char>& b, std::size_t& at)
 {
-    if (has(fields, HaloFields::state)) {
-        set.position[i] = takeVec<D>(b, at);
-        set.velocity[i] = takeVec<D>(b, at);
-        set.density[i] = take<double>(b, at);
-    }
-    if (has(fields, HaloFields::pressure)) set.pressure[i] = take<double>(b, at);
-    if (has(fields, HaloFields::named)) {
-        for (const std::string& name : slots.scalars) set.scalarFields[name][i] = take<double>(b, at);
-        for (const std::string& name : slots.vectors) set.vectorFields[name][i] = takeVec<D>(b, at);
-    }
+    set.position[i] = takeVec<D>(b, at);
+    set.velocity[i] = takeVec<D>(b, at);
+    set.density[i] = take<double>(b, at);
+    set.pressure[i] = take<double>(b, at);
+    for (const std::string& name : slots.scalars) set.scalarFields[name][i] = take<double>(b, at);
+    for (const std::string& name : slots.vectors) set.vectorFields[name][i] = takeVec<D>(b, at);
 }
-
-constexpr HaloFields allFields = HaloFields::state | HaloFields::pressure | HaloFields::named;
 
 } // namespace
 
@@ -119,7 +108,7 @@ template <int D> std::vector<char> packParticles(const ParticleSet<D>& set, cons
         put(bytes, set.id[i]);
         put(bytes, set.mass[i]);
         put(bytes, static_cast<std::uint8_t>(set.kind[i]));
-        packFields<D>(set, i, allFields, bytes);
+        packFields<D>(set, i, bytes);
     }
     return bytes;
 }
@@ -136,7 +125,7 @@ template <int D> void unpackParticles(ParticleSet<D>& set, const std::vector<cha
         if (kind > static_cast<std::uint8_t>(Kind::wall)) throw Error("particle exchange: particle id " + std::to_string(id) + " arrived with an unknown kind");
         const std::size_t i = set.add(Vec<D>::Zero(), Vec<D>::Zero(), 0.0, 0.0, mass, static_cast<Kind>(kind));
         set.id[i] = id;
-        unpackFields<D>(set, i, allFields, slots, bytes, at);
+        unpackFields<D>(set, i, slots, bytes, at);
     }
 }
 
@@ -159,15 +148,7 @@ template <int D> void keepParticles(ParticleSet<D>& set, const std::vector<std::
         }
         ++out;
     }
-    set.position.resize(out);
-    set.velocity.resize(out);
-    set.density.resize(out);
-    set.pressure.resize(out);
-    set.mass.resize(out);
-    set.kind.resize(out);
-    set.id.resize(out);
-    for (auto& [name, f] : set.scalarFields) f.resize(out);
-    for (auto& [name, f] : set.vectorFields) f.resize(out);
+    set.resize(out);   // shrinks every field, the named ones too
 }
 
 template <int D> std::size_t migrate(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set)
@@ -191,26 +172,6 @@ template <int D> std::size_t migrate(const Communicator& comm, const Decompositi
     keepParticles<D>(set, keep);
     for (const auto& bytes : incoming) unpackParticles<D>(set, bytes);
     return left;
-}
-
-void HaloPlan::resolve(const std::vector<std::int64_t>& ids)
-{
-    std::unordered_map<std::int64_t, std::size_t> where;
-    where.reserve(ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) where.emplace(ids[i], i);
-    auto indices = [&](const std::vector<std::vector<std::int64_t>>& from, std::vector<std::vector<std::size_t>>& to) {
-        to.assign(from.size(), {});
-        for (std::size_t r = 0; r < from.size(); ++r) {
-            to[r].reserve(from[r].size());
-            for (std::int64_t id : from[r]) {
-                const auto it = where.find(id);
-                if (it == where.end()) throw Error("halo: particle id " + std::to_string(id) + " is not on this rank");
-                to[r].push_back(it->second);
-            }
-        }
-    };
-    indices(sendIds, sendIndex_);
-    indices(receiveIds, receiveIndex_);
 }
 
 void HaloPlan::reordered(const std::vector<std::size_t>& order)
@@ -277,25 +238,6 @@ HaloPlan appendHalo(const Communicator& comm, const Decomposition<D>& decomposit
     }
     plan.setIndices(std::move(copies), std::move(received));
     return plan;
-}
-
-template <int D> void updateHalo(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set, HaloFields fields)
-{
-    const auto ranks = std::size_t(comm.size());
-    std::vector<std::vector<char>> outgoing(ranks);
-    for (std::size_t r = 0; r < ranks; ++r) {
-        if (plan.sendIndex()[r].empty()) continue;
-        putHeader<D>(set, outgoing[r]);
-        for (std::size_t i : plan.sendIndex()[r]) packFields<D>(set, i, fields, outgoing[r]);
-    }
-    const auto incoming = comm.exchange(outgoing);
-    for (std::size_t r = 0; r < ranks; ++r) {
-        if (int(r) == comm.rank() || incoming[r].empty()) continue;
-        std::size_t at = 0;
-        const NamedSlots slots = takeHeader<D>(set, incoming[r], at);
-        for (std::size_t i : plan.receiveIndex()[r]) unpackFields<D>(set, i, fields, slots, incoming[r], at);
-        if (at != incoming[r].size()) throw Error("halo update: rank " + std::to_string(r) + " sent another number of values than planned");
-    }
 }
 
 template <int D> void updateHaloState(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set)
@@ -369,7 +311,6 @@ void updateHaloValues(const Communicator& comm, const HaloPlan& plan, void* valu
     template void unpackParticles<D>(ParticleSet<D>&, const std::vector<char>&);                                      \
     template std::size_t migrate<D>(const Communicator&, const Decomposition<D>&, ParticleSet<D>&);                   \
     template HaloPlan appendHalo<D>(const Communicator&, const Decomposition<D>&, ParticleSet<D>&, double);           \
-    template void updateHalo<D>(const Communicator&, const HaloPlan&, ParticleSet<D>&, HaloFields);                   \
     template void keepParticles<D>(ParticleSet<D>&, const std::vector<std::uint8_t>&);                              \
     template void updateHaloState<D>(const Communicator&, const HaloPlan&, ParticleSet<D>&);
 SPH_EXCHANGE(2)

@@ -7,7 +7,6 @@
 #include "parallel/decomposition.hpp"
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace sph {
@@ -24,15 +23,13 @@ template <int D> void unpackParticles(ParticleSet<D>& set, const std::vector<cha
 // own in their order, then the arrivals by rank. Returns how many left this rank. Collective.
 template <int D> std::size_t migrate(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set);
 
-// Which own particles went to which rank as halo copies, and which copies came from where, by id
-// (local indices change when the set is reordered; resolve() finds them again).
+// Which own particles went to which rank as halo copies, and where the copies from each rank are:
+// by id, and by local index (which follow the set's reordering, reordered()).
 class HaloPlan {
 public:
     std::vector<std::vector<std::int64_t>> sendIds;      // [rank]: ids of own particles copied there
     std::vector<std::vector<std::int64_t>> receiveIds;   // [rank]: ids of the copies from there
-    // Local indices of sendIds and receiveIds in `ids` (the set's id array, after any reorder).
-    void resolve(const std::vector<std::int64_t>& ids);
-    // The same after the set was reordered by `order` (new k takes old order[k]): O(n), no ids.
+    // After the set was reordered by `order` (new k takes old order[k]).
     void reordered(const std::vector<std::size_t>& order);
     // The plan's indices as appendHalo made them (own particles kept in place, copies appended).
     void setIndices(std::vector<std::vector<std::size_t>> send, std::vector<std::vector<std::size_t>> receive);
@@ -46,19 +43,10 @@ private:
 };
 
 // Appends to every rank's `set` (of its own particles only) copies of the other ranks' particles
-// closer than `width` to its box (nearest periodic image). Collective. The plan is resolved for
-// the set as it is on return (own particles first, then the copies by rank).
+// closer than `width` to its box (nearest periodic image). Collective. The plan's indices are those
+// of the set as it is on return (own particles first, then the copies by rank).
 template <int D>
 HaloPlan appendHalo(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set, double width);
-
-// The fields a halo update carries.
-enum class HaloFields : unsigned { state = 1u, pressure = 2u, named = 4u };
-constexpr HaloFields operator|(HaloFields a, HaloFields b) { return HaloFields(unsigned(a) | unsigned(b)); }
-constexpr bool has(HaloFields set, HaloFields f) { return (unsigned(set) & unsigned(f)) != 0; }
-
-// Overwrites every halo copy with its owner's current values (state: position, velocity,
-// density; pressure; named: every named field). The plan must be resolved for the set's order.
-template <int D> void updateHalo(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set, HaloFields fields);
 
 // Position, velocity and density alone (what an RK stage changes): the sizes known from the plan,
 // one round of messages to the ranks concerned.

@@ -2,9 +2,10 @@
 // binary under mpiexec; each case holds on any rank count): every particle has one owner, the
 // bisection balances the weights, migration loses nothing, the halo holds exactly the other ranks'
 // particles within its width (periodic images included), and a halo update carries the owners'
-// values.
+// values (the plan following a reordering of the set).
 #include "parallel/communicator.hpp"
 #include "parallel/decomposition.hpp"
+#include "neighbour/reorder.hpp"
 #include "parallel/particleExchange.hpp"
 
 #include <catch2/catch.hpp>
@@ -158,37 +159,39 @@ TEST_CASE("a halo update carries the owners' current values", "[parallel]")
     migrate<2>(comm, d, set);
     const std::size_t own = set.size();
     HaloPlan plan = appendHalo<2>(comm, d, set, 0.2);
-    // Reorder the set (as the cell sort does) and find the plan's particles again.
-    std::reverse(set.id.begin(), set.id.end());
-    std::reverse(set.position.begin(), set.position.end());
-    std::reverse(set.velocity.begin(), set.velocity.end());
-    std::reverse(set.density.begin(), set.density.end());
-    std::reverse(set.pressure.begin(), set.pressure.end());
-    std::reverse(set.mass.begin(), set.mass.end());
-    std::reverse(set.kind.begin(), set.kind.end());
-    for (auto& [name, f] : set.scalarFields) std::reverse(f.begin(), f.end());
-    for (auto& [name, f] : set.vectorFields) std::reverse(f.begin(), f.end());
-    plan.resolve(set.id);
+    // Reorder the set (as the cell sort does) and let the plan follow.
+    std::vector<std::size_t> order(set.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = order.size() - 1 - k;
+    reorder(set, order);
+    plan.reordered(order);
     std::vector<std::uint8_t> isCopy(set.size(), 0);
-    for (const auto& r : plan.receiveIndex())
-        for (std::size_t i : r) isCopy[i] = 1;
+    for (std::size_t r = 0; r < plan.receiveIndex().size(); ++r)
+        for (std::size_t k = 0; k < plan.receiveIndex()[r].size(); ++k) {
+            const std::size_t i = plan.receiveIndex()[r][k];
+            isCopy[i] = 1;
+            CHECK(set.id[i] == plan.receiveIds[r][k]);
+        }
+    for (std::size_t r = 0; r < plan.sendIndex().size(); ++r)
+        for (std::size_t k = 0; k < plan.sendIndex()[r].size(); ++k) CHECK(set.id[plan.sendIndex()[r][k]] == plan.sendIds[r][k]);
     CHECK(std::size_t(std::count(isCopy.begin(), isCopy.end(), 1)) == set.size() - own);
     // The owners change their particles; the copies are stale until the update.
+    std::vector<double> value(set.size(), -1.0);
     for (std::size_t i = 0; i < set.size(); ++i) {
         if (isCopy[i]) continue;
         set.density[i] = 2000.0 + double(set.id[i]);
-        set.pressure[i] = -double(set.id[i]);
-        set.position[i][1] += 1e-3;
-        set.scalarFields["eddyViscosity"][i] = 7.0;
+        set.position[i][1] += 1e-3 * double(set.id[i] % 7);
+        set.velocity[i][1] = -double(set.id[i]);
+        set.pressure[i] = 5.0;
+        value[i] = 0.25 * double(set.id[i]);
     }
-    updateHalo<2>(comm, plan, set, HaloFields::state | HaloFields::pressure);
+    updateHaloState<2>(comm, plan, set);
+    updateHaloValues(comm, plan, value.data(), sizeof(double));
     for (std::size_t i = 0; i < set.size(); ++i) {
         CHECK(set.density[i] == 2000.0 + double(set.id[i]));
-        CHECK(set.pressure[i] == -double(set.id[i]));
-        if (isCopy[i]) CHECK(set.scalarFields["eddyViscosity"][i] == 0.5 * double(set.id[i]));   // not asked for
+        CHECK(set.velocity[i][1] == -double(set.id[i]));
+        CHECK(value[i] == 0.25 * double(set.id[i]));
+        if (isCopy[i]) CHECK(set.pressure[i] == 0.0);   // not carried by the state update
     }
-    updateHalo<2>(comm, plan, set, HaloFields::named);
-    for (std::size_t i = 0; i < set.size(); ++i) CHECK(set.scalarFields["eddyViscosity"][i] == 7.0);
 }
 
 TEST_CASE("reductions are the same number on every rank", "[parallel]")
