@@ -86,8 +86,8 @@ case $check in
         # across rank boundaries that move with the sloshing (rebalancing).
         # The energy budget: its sums are added rank by rank.
         SETUP=(-set dx=0.002)
-        compare heaveSloshing2D 0.006 "2 3" -set endTime=0.006 -set writeInterval=0.006 -set model=deltaStarSPH
-        for n in 2 3; do close serial "np$n" energy/0/energy.dat; done
+        compare heaveSloshing2D 0.006 "1 2 3 4" -set endTime=0.006 -set writeInterval=0.006 -set model=deltaStarSPH
+        for n in 1 2 3 4; do close serial "np$n" energy/0/energy.dat; done
         ;;
     periodic)
         # Two periodic axes: halo copies across the periodic boundaries.
