@@ -163,7 +163,7 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
         for (std::size_t i = 0; i < n; ++i)
             if (set_.kind[i] == Kind::fluid && owns(i)) force += set_.mass[i] * (rates_.dudt[i] + fluid.g).dot(setup_.up);
         fluidForce_ = ranks_ ? ranks_->comm().sum(force) : force;
-        aTank = setup_.tank->stage(stage, t, dt, force).acceleration * setup_.up;
+        aTank = setup_.tank->stage(stage, t, dt, fluidForce_).acceleration * setup_.up;
     }
     stageTankAcceleration_ = aTank;
     const Vec<D> gEff = fluid.g - aTank;

@@ -18,7 +18,7 @@ foreach(np 1 2 4)
 endforeach()
 
 # sphFoam -parallel against the serial run, restart across rank counts, faults.
-foreach(check damBreak heave periodic conservation damBreak3D restart faults)
+foreach(check damBreak heave periodic conservation springTank damBreak3D restart faults)
   add_test(NAME "parallel: sphFoam ${check} on several ranks"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelRun.sh $<TARGET_FILE_DIR:sphFoam> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/runs ${check})

@@ -4,7 +4,7 @@
 # difference) and the same probe values; a restart of a parallel run on another rank count
 # continues the serial run exactly; refused input and Ctrl-C end every rank.
 # usage: parallelRun.sh BIN SOURCE WORK CHECK
-#   CHECK: damBreak heave periodic conservation damBreak3D restart faults
+#   CHECK: damBreak heave periodic conservation springTank damBreak3D restart faults
 set -euo pipefail
 bin=$(cd "$1" && pwd) source=$(cd "$2" && pwd) work=$(mkdir -p "$3" && cd "$3" && pwd) check=$4
 export PATH="$bin:$PATH" OMP_NUM_THREADS=1
@@ -35,20 +35,23 @@ same() {
         { h5diff "$1/$3/particles.h5" "$2/$3/particles.h5" | head -n 20 || true; fail "$2 differs from $1 at time $3"; }
     echo "$2: the particles at time $3 are bit for bit those of $1"
 }
-# close A B FILE: every value of postProcessing FILE agrees to 1e-12 of its column's largest value,
-# plus 1e-14 for the columns that are round-off themselves (the wall power of a periodic box, a
-# mass error): sums over particles are added rank by rank, round-off apart the serial run's.
+# close A B FILE [R]: every value of postProcessing FILE agrees to R (default 1e-12) of its
+# column's largest value, plus 1e-14 for the columns that are round-off themselves (the wall power
+# of a periodic box, a mass error): sums over particles are added rank by rank, round-off apart
+# the serial run's.
 close() {
-    "$source/etc/python" - "$1/postProcessing/$3" "$2/postProcessing/$3" <<'PY' || fail "$2/postProcessing/$3 differs from $1's"
+    "$source/etc/python" - "$1/postProcessing/$3" "$2/postProcessing/$3" "${4:-1e-12}" <<'PY' ||
 import sys
 import numpy as np
 a, b = np.loadtxt(sys.argv[1], ndmin=2), np.loadtxt(sys.argv[2], ndmin=2)
+r = float(sys.argv[3])
 if a.shape != b.shape:
     sys.exit("%s has %s values, %s has %s" % (sys.argv[1], a.shape, sys.argv[2], b.shape))
-excess = (np.abs(a - b) / (1e-12 * np.abs(a).max(axis=0) + 1e-14)).max()
-print("%s: largest difference %.2g of the allowed (1e-12 of the column's largest value + 1e-14)" % (sys.argv[2], excess))
+excess = (np.abs(a - b) / (r * np.abs(a).max(axis=0) + 1e-14)).max()
+print("%s: largest difference %.2g of the allowed (%g of the column's largest value + 1e-14)" % (sys.argv[2], excess, r))
 sys.exit(0 if excess <= 1.0 else 1)
 PY
+        fail "$2/postProcessing/$3 differs from $1's"
 }
 # compare TUTORIAL TIME "RANKS..." [args]: the serial run and one run per rank count.
 compare() {
@@ -100,6 +103,27 @@ case $check in
         SETUP=(-set dx=0.1)
         compare hydrostatic2D 0.5 "2" -set endTime=0.5 -set writeInterval=0.5
         close serial np2 conservation/0/conservation.dat
+        ;;
+    springTank)
+        # A spring-mounted tank moves with the fluid force, which the ranks add in another order (a
+        # sum of terms much larger than itself): positions and velocities agree to 1e-10 (m, m/s),
+        # the tank's motion and the energy budget to 1e-9 of their columns' largest values. A
+        # force summed on one rank only would be wrong by order one.
+        setup serial heaveSloshing2D -set dx=0.002
+        printf 'type sdof;\nsdof { mass 2.0; stiffness 4000; damping 0.5; initialDisplacement 0.002; }\n' \
+            > serial/constant/motionProperties
+        caseSetup -case serial -noVTK -overwrite > serial.caseSetup.log 2>&1 || { cat serial.caseSetup.log; fail "caseSetup"; }
+        cp -r serial np2
+        run serial 0 -set endTime=0.006 -set writeInterval=0.006 -set model=deltaStarSPH
+        run np2 2 -set endTime=0.006 -set writeInterval=0.006 -set model=deltaStarSPH
+        for field in position velocity; do
+            h5diff -d 1e-10 serial/0.006/particles.h5 np2/0.006/particles.h5 "/$field" > /dev/null ||
+                { h5diff -d 1e-10 serial/0.006/particles.h5 np2/0.006/particles.h5 "/$field" | head -n 20 || true
+                  fail "np2's $field differs from the serial run's by more than 1e-10"; }
+        done
+        echo "np2: positions and velocities at time 0.006 agree with the serial run's to 1e-10"
+        close serial np2 tankMotion/0/tankMotion.dat 1e-9
+        close serial np2 energy/0/energy.dat 1e-9
         ;;
     damBreak3D)
         SETUP=(-set dx=0.04)
