@@ -11,3 +11,10 @@ add_test(NAME "layers: the build refuses terms/ including io/"
           -x c++ ${CMAKE_CURRENT_SOURCE_DIR}/termsIncludingIo.cpp)
 set_tests_properties("layers: the build refuses terms/ including io/" PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "io/particleFile.hpp: No such file")
+
+# MPI is seen by libsph/parallel/communicator.cpp alone (docs/architecture.md): the numerics compile
+# the same with and without it.
+add_test(NAME "layers: only parallel/communicator.cpp includes mpi.h"
+  COMMAND sh -c "found=$(grep -rlE '#[[:space:]]*include[[:space:]]*<mpi' libsph solvers utilities | grep -v '^libsph/parallel/communicator.cpp$'); if [ -n \"$found\" ]; then echo \"mpi.h included outside libsph/parallel/communicator.cpp: $found\"; exit 1; fi"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("layers: only parallel/communicator.cpp includes mpi.h" PROPERTIES LABELS unit)
