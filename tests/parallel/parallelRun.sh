@@ -167,6 +167,24 @@ case $check in
         h5dump -H "$last/particles.h5" > /dev/null || fail "$last/particles.h5 does not open"
         [ -z "$(find stopped -maxdepth 1 -name '.*staging*')" ] || fail "a staging folder was left"
         echo "stopped: exit $status, ${#folders[@]} time folders, the last ($last) opens"
+        # A rank killed (SIGKILL) mid-run: mpirun ends the job with a non-zero exit, no hang, and
+        # every time folder written before opens (rank 0's atomic write).
+        setup killed damBreak2D -set dx=0.01
+        timeout 120 "$mpirun" -n 2 sphFoam -parallel -case killed -noVTK -set endTime=10 -set writeInterval=0.02 \
+            > killed.log 2>&1 &
+        job=$!
+        for _ in $(seq 1 100); do [ -d killed/0.04 ] && break; sleep 0.1; done
+        [ -d killed/0.04 ] || { cat killed.log; fail "the run to kill wrote no time folder"; }
+        victim=$(pgrep -f "^([^ ]*/)?sphFoam -parallel -case killed" | tail -n 1 || true)   # a rank, not mpirun
+        [ -n "$victim" ] || { kill "$job"; fail "no rank process to kill"; }
+        kill -9 "$victim"
+        status=0
+        wait "$job" || status=$?
+        [ "$status" != 0 ] || fail "a run with a killed rank exited 0"
+        [ "$status" != 124 ] || fail "a run with a killed rank hung (killed by timeout)"
+        mapfile -t folders < <(find killed -maxdepth 1 -type d -regextype posix-extended -regex 'killed/[0-9.eE+-]+' | sort -V)
+        for t in "${folders[@]}"; do h5dump -H "$t/particles.h5" > /dev/null || fail "$t/particles.h5 does not open"; done
+        echo "killed: exit $status, ${#folders[@]} time folders, each opens"
         ;;
     *) fail "unknown check '$check'" ;;
 esac
