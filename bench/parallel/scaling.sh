@@ -13,13 +13,7 @@
 # steps [s], us per fluid particle and RK stage, speed-up against 1 rank x 1 thread, halo copies per
 # particle, kB sent per step and rank (the largest rank; 0 for one rank), rounds of messages per
 # step (each collective, and each exchange with the neighbouring ranks).
-set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-bin=${SPH_BIN:-$root/build/bin}
-mpirun=${MPIEXEC:-mpiexec}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/common.sh"
 export OMP_WAIT_POLICY=passive OMP_PROC_BIND=false
 
 echo "case,model,ranks,threads per rank,fluid particles,steps,wall time of the steps [s],us per particle and stage,speed-up,halo copies per particle,kB sent per step and rank,rounds of messages per step"

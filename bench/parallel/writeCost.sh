@@ -7,13 +7,7 @@
 # n_a, n_b: a = n_a t + W, b = n_b t + 7 W. Needs a quiet machine.
 #
 #   bench/parallel/writeCost.sh > docs/results/scaling/write.csv
-set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-bin=${SPH_BIN:-$root/build/bin}
-mpirun=${MPIEXEC:-mpiexec}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/common.sh"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
 c=$work/anchor
 cp -r "$root/bench/dambreak/case" "$c"
