@@ -7,8 +7,10 @@ endif()
 add_executable(parallelTests mpiTestMain.cpp exchangeTests.cpp)
 target_link_libraries(parallelTests PRIVATE sphNumerics Catch2::Catch2 MPI::MPI_CXX)
 set_target_properties(parallelTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# OpenMPI refuses root (containers, CI) without these; one thread per rank.
-set(SPH_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+# OpenMPI refuses root (containers, CI) without these, and its shared-memory single copy needs
+# ptrace rights a container may not grant (then every large message fails): copy in, copy out.
+# One thread per rank.
+set(SPH_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none"
     CACHE INTERNAL "environment of the tests run under mpiexec")
 foreach(np 1 2 4)
   add_test(NAME "parallel: decomposition and exchange on ${np} ranks"

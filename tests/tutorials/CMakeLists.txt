@@ -40,5 +40,5 @@ if(SPH_WITH_MPI)
             ${PROJECT_SOURCE_DIR}/tutorials/damBreak2D ${CMAKE_CURRENT_BINARY_DIR}/np2 ENDTIME=0.02 NP=2
             MPIRUN=${MPIEXEC_EXECUTABLE})
   set_tests_properties("tutorial: damBreak2D Allrun on 2 MPI ranks (NP=2)" PROPERTIES LABELS app PROCESSORS 2
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    ENVIRONMENT "${SPH_MPI_TEST_ENV}")
 endif()
