@@ -192,13 +192,6 @@ std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& byt
     return out;
 }
 
-void Communicator::barrier() const
-{
-    if (!world_) return;
-    ++calls;
-    MPI_Barrier(MPI_COMM_WORLD);
-}
-
 void Communicator::abort(int code) const
 {
     if (world_) MPI_Abort(MPI_COMM_WORLD, code);
@@ -233,7 +226,6 @@ std::vector<std::vector<char>> Communicator::exchangeKnown(const std::vector<std
 }
 std::vector<char> Communicator::broadcast(std::vector<char> bytes, int) const { return bytes; }
 std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& bytes, int) const { return {bytes}; }
-void Communicator::barrier() const {}
 void Communicator::abort(int code) const { std::exit(code); }
 
 #endif

@@ -49,7 +49,6 @@ public:
     // Every rank's bytes on rank `root` (empty elsewhere), in rank order.
     [[nodiscard]] std::vector<std::vector<char>> gather(const std::vector<char>& bytes, int root) const;
 
-    void barrier() const;
     // Bytes this process has sent to other ranks so far, and its rounds of communication (each
     // collective and each exchangeKnown one).
     [[nodiscard]] static std::uint64_t bytesSent();

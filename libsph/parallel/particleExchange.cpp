@@ -199,13 +199,6 @@ std::size_t HaloPlan::copiesReceived() const
     return n;
 }
 
-std::size_t HaloPlan::copiesSent() const
-{
-    std::size_t n = 0;
-    for (const auto& r : sendIds) n += r.size();
-    return n;
-}
-
 template <int D>
 HaloPlan appendHalo(const Communicator& comm, const Decomposition<D>& decomposition, ParticleSet<D>& set, double width)
 {

@@ -36,7 +36,6 @@ public:
     [[nodiscard]] const std::vector<std::vector<std::size_t>>& sendIndex() const { return sendIndex_; }
     [[nodiscard]] const std::vector<std::vector<std::size_t>>& receiveIndex() const { return receiveIndex_; }
     [[nodiscard]] std::size_t copiesReceived() const;
-    [[nodiscard]] std::size_t copiesSent() const;
 
 private:
     std::vector<std::vector<std::size_t>> sendIndex_, receiveIndex_;

@@ -123,7 +123,7 @@ template <int D> void FluidSolver<D>::rebuildNeighbours()
     }
     resizeStageStorage();
     const std::vector<std::size_t> order = sortByCellAndId<D>(set_, cells_);
-    if (ranks_) ranks_->reordered(set_, order);
+    if (ranks_) ranks_->reordered(order);
     cells_.recordCandidates(set_.position, candidateSkin);
     for (std::size_t i = 0; i < set_.size(); ++i) fluidMask_[i] = set_.kind[i] == Kind::fluid ? 1.0 : 0.0;
     activeWalls_ = wallsNearFluid<D>(set_, viscousVelocity_, cells_, setup_.fluid);

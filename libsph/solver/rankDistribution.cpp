@@ -70,11 +70,10 @@ template <int D> void RankDistribution<D>::addCopies(ParticleSet<D>& set)
     std::fill(own_.begin(), own_.begin() + std::ptrdiff_t(own), std::uint8_t(1));
 }
 
-template <int D> void RankDistribution<D>::reordered(const ParticleSet<D>& set, const std::vector<std::size_t>& order)
+template <int D> void RankDistribution<D>::reordered(const std::vector<std::size_t>& order)
 {
     permute(own_, order);
     plan_.reordered(order);
-    (void)set;
 }
 
 template <int D> void RankDistribution<D>::refreshCopies(ParticleSet<D>& set) const

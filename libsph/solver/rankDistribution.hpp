@@ -36,7 +36,7 @@ public:
     // it rebalanced (empty otherwise). Collective.
     std::string redistribute(ParticleSet<D>& set, double time);
     // After the set was reordered by `order` (new k takes old order[k]).
-    void reordered(const ParticleSet<D>& set, const std::vector<std::size_t>& order);
+    void reordered(const std::vector<std::size_t>& order);
     // The copies take their owners' position, velocity and density (after an RK stage). Collective.
     void refreshCopies(ParticleSet<D>& set) const;
     // The copies take their owners' values of one array (HaloRefresh). Collective.
