@@ -36,15 +36,35 @@ if(SPH_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+if(SPH_WITH_MPI)
+  # MPI first: the parallel HDF5 library (libhdf5-openmpi-dev) writes one particles.h5 from every
+  # rank through MPI-IO, and its hdf5.h includes mpi.h.
+  find_package(MPI REQUIRED COMPONENTS C CXX)
+  set(HDF5_PREFER_PARALLEL TRUE)
+endif()
+# A build folder configured before with the other HDF5 (serial h5cc, parallel h5pcc): found afresh.
+if((SPH_WITH_MPI AND HDF5_C_COMPILER_EXECUTABLE MATCHES "h5cc$") OR
+   (NOT SPH_WITH_MPI AND HDF5_C_COMPILER_EXECUTABLE MATCHES "h5pcc$"))
+  get_cmake_property(cachedVariables CACHE_VARIABLES)
+  foreach(v IN LISTS cachedVariables)
+    if(v MATCHES "^HDF5_C_")
+      unset(${v} CACHE)
+    endif()
+  endforeach()
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
+if(SPH_WITH_MPI)
+  if(NOT HDF5_IS_PARALLEL)
+    message(FATAL_ERROR "SPH_WITH_MPI needs the parallel HDF5 library (Debian: libhdf5-openmpi-dev), "
+                        "found a serial one: install it, or configure with -DSPH_WITH_MPI=OFF")
+  endif()
+  set_property(TARGET hdf5::hdf5 APPEND PROPERTY INTERFACE_LINK_LIBRARIES MPI::MPI_C)
+endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOXML)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(muparser REQUIRED)
 if(SPH_WITH_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
-endif()
-if(SPH_WITH_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
 include(GNUInstallDirs)

@@ -10,6 +10,7 @@
 #include "application/startState.hpp"
 #include "application/stopSignals.hpp"
 #include "application/writeSchedule.hpp"
+#include "parallel/rankErrors.hpp"
 #include "case/caseLock.hpp"
 #include "case/timeName.hpp"
 #include "core/error.hpp"
@@ -44,27 +45,6 @@ int threadCount()
 #else
     return 1;
 #endif
-}
-
-// Runs `body` on rank 0 alone (files of the case: the lock, the time folders, the summary); an
-// error there is raised on every rank, so that no rank waits for one that has stopped.
-void onFirstRank(const Communicator& comm, const std::function<void()>& body)
-{
-    if (!comm.parallel()) {
-        body();
-        return;
-    }
-    std::string failure;
-    if (comm.rank() == 0) {
-        try {
-            body();
-        } catch (const std::exception& e) {
-            failure = e.what();
-            if (failure.empty()) failure = "unknown error";
-        }
-    }
-    const std::vector<char> text = comm.broadcast(std::vector<char>(failure.begin(), failure.end()), 0);
-    if (!text.empty()) throw Error(std::string(text.begin(), text.end()));
 }
 
 template <int D>
@@ -176,7 +156,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     const MotionSettings motion = readMotionSettings(dicts.motion);
 
     refuseOversizedStart(start, schemes.hdx);
-    StartState<D> state = readStartState<D>(start);
+    StartState<D> state = readStartState<D>(start, comm);
     const StateInfo& info = state.info;
     const SolverSetup<D> setup =
         solverSetupOfCase<D>(state.description, info, fluid, schemes, control, motion, caseDir);
@@ -244,8 +224,12 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
             solver.sortById();
             io::writeTimeFolder<D>(caseDir, solver.particles(), out, !cl.noVTK());
         } else {
-            const ParticleSet<D> all = solver.gatherParticles(0);
-            onFirstRank(comm, [&] { io::writeTimeFolder<D>(caseDir, all, out, !cl.noVTK()); });
+            // particles.h5 from every rank, the .vtp from rank 0 (docs/parallel.md, "Output").
+            IdBlock rows;
+            const ParticleSet<D> block = solver.idOrderBlock(rows);
+            const std::optional<ParticleSet<D>> all =
+                cl.noVTK() ? std::nullopt : std::optional<ParticleSet<D>>(solver.gatherParticles(0));
+            io::writeTimeFolder<D>(comm, caseDir, block, rows, all && comm.rank() == 0 ? &*all : nullptr, out);
         }
         lastWritten = solver.time();
         summary.lastTimeFolder = timeName(solver.time());

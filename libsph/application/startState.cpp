@@ -7,6 +7,8 @@
 #include "io/particleChecks.hpp"
 #include "io/particleFile.hpp"
 #include "io/timeFolderWriter.hpp"
+#include "parallel/idOrder.hpp"
+#include "parallel/rankErrors.hpp"
 #include "setup/initialState.hpp"
 
 #include <cstdio>
@@ -71,17 +73,30 @@ void refuseOversizedStart(const TimeFolder& start, double hdx)
     throw Error(text);
 }
 
-template <int D> StartState<D> readStartState(const TimeFolder& start)
+template <int D> StartState<D> readStartState(const TimeFolder& start, const Communicator& comm)
 {
     StartState<D> s;
     const fs::path file = start.path / "particles.h5";
-    s.particles = io::readParticleFile<D>(file, s.info);
-    io::checkStoredValues<D>(s.particles, start.name + "/particles.h5");
-    s.description = requireCaseDescription(s.info.description, start.name + "/particles.h5");
+    const std::string name = start.name + "/particles.h5";
+    if (!comm.parallel()) {
+        s.particles = io::readParticleFile<D>(file, s.info);
+        io::checkStoredValues<D>(s.particles, name);
+    } else {
+        onEveryRank(comm, [&] {
+            const std::uint64_t n = io::readParticleFileHeader(file).particles;
+            const auto r = std::uint64_t(comm.rank()), p = std::uint64_t(comm.size());
+            const std::uint64_t first = n * r / p;
+            s.particles = io::readParticleFileRows<D>(file, s.info, first, n * (r + 1) / p - first);
+            io::checkStoredValues<D>(s.particles, name, first);
+        });
+        if (const std::int64_t twice = sharedId(comm, s.particles.id); twice >= 0)
+            throw Error(name + ": dataset 'id' holds " + std::to_string(twice) + " twice");
+    }
+    s.description = requireCaseDescription(s.info.description, name);
     return s;
 }
 
-template StartState<2> readStartState<2>(const TimeFolder&);
-template StartState<3> readStartState<3>(const TimeFolder&);
+template StartState<2> readStartState<2>(const TimeFolder&, const Communicator&);
+template StartState<3> readStartState<3>(const TimeFolder&, const Communicator&);
 
 } // namespace sph

@@ -5,6 +5,7 @@
 #include "case/timeFolders.hpp"
 #include "core/caseDescription.hpp"
 #include "core/particleSet.hpp"
+#include "parallel/communicator.hpp"
 #include "solver/controlSettings.hpp"
 
 namespace sph {
@@ -29,6 +30,10 @@ template <int D> struct StartState {
     CaseDescription description;
 };
 
-template <int D> [[nodiscard]] StartState<D> readStartState(const TimeFolder& start);
+// The start state; in a parallel run each rank's share of it, its block of the file's rows (rank r
+// of P: rows [r N / P, (r + 1) N / P)), checked like a whole file (an id held twice anywhere is
+// found). Collective: an error of any rank is raised on every rank.
+template <int D>
+[[nodiscard]] StartState<D> readStartState(const TimeFolder& start, const Communicator& comm = Communicator::serial());
 
 } // namespace sph

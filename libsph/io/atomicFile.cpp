@@ -51,35 +51,63 @@ void removeStaleTemporaries(const std::filesystem::path& file, const std::filesy
 
 } // namespace
 
-void writeAtomically(const std::filesystem::path& file,
-                     const std::function<void(const std::filesystem::path& temporary)>& write)
+namespace {
+
+std::filesystem::path folderOf(const std::filesystem::path& file)
 {
-    const std::filesystem::path tmp = temporaryPath(file);
     const std::filesystem::path folder = file.parent_path().empty() ? "." : file.parent_path();
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec))
         throw Error(file.string() + ": cannot write, folder " + folder.string() + " does not exist");
-    const auto discard = [&tmp] {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-    };
+    return folder;
+}
+
+} // namespace
+
+std::filesystem::path beginAtomicWrite(const std::filesystem::path& file)
+{
+    removeStaleTemporaries(file, folderOf(file));   // left by a killed run
+    return temporaryPath(file);
+}
+
+void discardAtomicWrite(const std::filesystem::path& temporary) noexcept
+{
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+}
+
+void finishAtomicWrite(const std::filesystem::path& file, const std::filesystem::path& temporary)
+{
+    const std::filesystem::path folder = folderOf(file);
     try {
-        removeStaleTemporaries(file, folder);   // left by a killed run
-        write(tmp);
-        syncFile(tmp);   // the data is on the disk before the name points at it
-    } catch (const std::filesystem::filesystem_error& e) {
-        discard();
-        throw Error(file.string() + ": cannot write " + tmp.string() + ": " + e.code().message());
+        syncFile(temporary);   // the data is on the disk before the name points at it
     } catch (...) {
-        discard();
+        discardAtomicWrite(temporary);
         throw;
     }
-    std::filesystem::rename(tmp, file, ec);
+    std::error_code ec;
+    std::filesystem::rename(temporary, file, ec);
     if (ec) {
-        discard();
-        throw Error(file.string() + ": cannot rename " + tmp.string() + " over it: " + ec.message());
+        discardAtomicWrite(temporary);
+        throw Error(file.string() + ": cannot rename " + temporary.string() + " over it: " + ec.message());
     }
     syncFolder(folder);
+}
+
+void writeAtomically(const std::filesystem::path& file,
+                     const std::function<void(const std::filesystem::path& temporary)>& write)
+{
+    const std::filesystem::path tmp = beginAtomicWrite(file);
+    try {
+        write(tmp);
+    } catch (const std::filesystem::filesystem_error& e) {
+        discardAtomicWrite(tmp);
+        throw Error(file.string() + ": cannot write " + tmp.string() + ": " + e.code().message());
+    } catch (...) {
+        discardAtomicWrite(tmp);
+        throw;
+    }
+    finishAtomicWrite(file, tmp);
 }
 
 } // namespace sph::io

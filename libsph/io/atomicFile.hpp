@@ -19,4 +19,12 @@ namespace sph::io {
 void writeAtomically(const std::filesystem::path& file,
                      const std::function<void(const std::filesystem::path& temporary)>& write);
 
+// writeAtomically's steps for a temporary that several processes fill (one file from every rank of
+// a parallel run), called by one of them: beginAtomicWrite removes stale temporaries of `file` and
+// returns the temporary's path; finishAtomicWrite forces it to the disk, renames it over `file` and
+// syncs the folder; discardAtomicWrite removes it. Errors as writeAtomically's.
+[[nodiscard]] std::filesystem::path beginAtomicWrite(const std::filesystem::path& file);
+void finishAtomicWrite(const std::filesystem::path& file, const std::filesystem::path& temporary);
+void discardAtomicWrite(const std::filesystem::path& temporary) noexcept;
+
 } // namespace sph::io

@@ -155,10 +155,12 @@ File openForUpdate(const std::filesystem::path& path, const std::string& name)
     return file;
 }
 
-File create(const std::filesystem::path& path, const std::string& name)
+File create(const std::filesystem::path& path, const std::string& name) { return create(path, name, H5P_DEFAULT); }
+
+File create(const std::filesystem::path& path, const std::string& name, hid_t fileAccess)
 {
     silenceErrorStack();
-    File file{Hid(H5Fcreate(path.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose), name};
+    File file{Hid(H5Fcreate(path.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fileAccess), H5Fclose), name};
     if (!file.id.valid()) fail(name, "cannot create HDF5 file " + path.string());
     return file;
 }
@@ -214,10 +216,70 @@ std::vector<std::string> datasetNames(const File& file)
     return names;
 }
 
+namespace {
+
+bool isEmpty(const Shape& shape)
+{
+    return std::any_of(shape.begin(), shape.end(), [](hsize_t n) { return n == 0; });
+}
+
+Hid createDataset(const File& file, const std::string& dataset, hid_t fileType, const Shape& shape)
+{
+    const Hid space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
+    // Chunked with HDF5's Fletcher-32 checksum, so that a damaged byte of the data is a read
+    // error naming the dataset instead of a wrong number (an empty dataset stays contiguous).
+    const Hid properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    if (!isEmpty(shape)) {
+        Shape chunk = shape;
+        const hsize_t rowBytes = H5Tget_size(fileType) * (shape.size() > 1 ? shape[1] : 1);
+        chunk[0] = std::min<hsize_t>(shape[0], std::max<hsize_t>(1, (1u << 20) / std::max<hsize_t>(1, rowBytes)));
+        if (H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+            H5Pset_fletcher32(properties.get()) < 0)
+            fail(file.name, "cannot set the checksum of dataset '" + dataset + "'");
+    }
+    Hid id(H5Dcreate2(file.id.get(), dataset.c_str(), fileType, space.get(), H5P_DEFAULT, properties.get(),
+                      H5P_DEFAULT),
+           H5Dclose);
+    if (!id.valid()) fail(file.name, "cannot create dataset '" + dataset + "'");
+    return id;
+}
+
+// The file's rows [first, first + count) and a memory space of as many rows; nothing selected in
+// either when count is 0.
+struct RowSelection {
+    Hid file, memory;
+};
+RowSelection selectRows(const File& file, const std::string& dataset, const Hid& id, Rows rows)
+{
+    RowSelection s{Hid(H5Dget_space(id.get()), H5Sclose), Hid()};
+    const int rank = H5Sget_simple_extent_ndims(s.file.get());
+    Shape shape(static_cast<std::size_t>(std::max(rank, 0)));
+    if (rank < 1 || H5Sget_simple_extent_dims(s.file.get(), shape.data(), nullptr) < 0)
+        fail(file.name, "cannot read the shape of dataset '" + dataset + "'");
+    if (rows.first + rows.count > shape[0])
+        fail(file.name, "rows " + std::to_string(rows.first) + " + " + std::to_string(rows.count) +
+                            " beyond the " + std::to_string(shape[0]) + " rows of dataset '" + dataset + "'");
+    Shape block = shape;
+    block[0] = std::max<hsize_t>(rows.count, 1);
+    s.memory = Hid(H5Screate_simple(rank, block.data(), nullptr), H5Sclose);
+    if (rows.count == 0) {
+        H5Sselect_none(s.file.get());
+        H5Sselect_none(s.memory.get());
+        return s;
+    }
+    Shape start(shape.size(), 0);
+    start[0] = rows.first;
+    block[0] = rows.count;
+    if (H5Sselect_hyperslab(s.file.get(), H5S_SELECT_SET, start.data(), nullptr, block.data(), nullptr) < 0)
+        fail(file.name, "cannot select rows of dataset '" + dataset + "'");
+    return s;
+}
+
+} // namespace
+
 void writeDataset(const File& file, const std::string& dataset, hid_t fileType, hid_t memType,
                   const void* data, const Shape& shape)
 {
-    const bool empty = std::any_of(shape.begin(), shape.end(), [](hsize_t n) { return n == 0; });
     Hid id;
     if (hasDataset(file, dataset)) {
         id = openDataset(file, dataset);
@@ -228,26 +290,33 @@ void writeDataset(const File& file, const std::string& dataset, hid_t fileType, 
             deleteDataset(file, dataset);
         }
     }
-    if (!id.valid()) {
-        const Hid space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
-        // Chunked with HDF5's Fletcher-32 checksum, so that a damaged byte of the data is a read
-        // error naming the dataset instead of a wrong number (an empty dataset stays contiguous).
-        const Hid properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-        if (!empty) {
-            Shape chunk = shape;
-            const hsize_t rowBytes = H5Tget_size(fileType) * (shape.size() > 1 ? shape[1] : 1);
-            chunk[0] = std::min<hsize_t>(shape[0], std::max<hsize_t>(1, (1u << 20) / std::max<hsize_t>(1, rowBytes)));
-            if (H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
-                H5Pset_fletcher32(properties.get()) < 0)
-                fail(file.name, "cannot set the checksum of dataset '" + dataset + "'");
-        }
-        id = Hid(H5Dcreate2(file.id.get(), dataset.c_str(), fileType, space.get(), H5P_DEFAULT, properties.get(),
-                            H5P_DEFAULT),
-                 H5Dclose);
-        if (!id.valid()) fail(file.name, "cannot create dataset '" + dataset + "'");
-    }
-    if (!empty && H5Dwrite(id.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    if (!id.valid()) id = createDataset(file, dataset, fileType, shape);
+    if (!isEmpty(shape) && H5Dwrite(id.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
         fail(file.name, "cannot write dataset '" + dataset + "'");
+}
+
+void writeDatasetRows(const File& file, const std::string& dataset, hid_t fileType, hid_t memType,
+                      const void* data, const Shape& shape, Rows rows, hid_t transfer)
+{
+    const Hid id = createDataset(file, dataset, fileType, shape);
+    if (isEmpty(shape)) return;
+    const RowSelection s = selectRows(file, dataset, id, rows);
+    static const double nothing = 0.0;   // a rank without rows still takes part
+    if (H5Dwrite(id.get(), memType, s.memory.get(), s.file.get(), transfer, rows.count ? data : &nothing) < 0)
+        fail(file.name, "cannot write dataset '" + dataset + "'");
+}
+
+void readDatasetRows(const File& file, const std::string& dataset, hid_t memType, void* out, bool integerOnly,
+                     Rows rows)
+{
+    const H5T_class_t cls = typeClassOf(file, dataset);
+    if (cls != H5T_INTEGER && (integerOnly || cls != H5T_FLOAT))
+        fail(file.name, "dataset '" + dataset + "' is not " + (integerOnly ? "integer" : "numeric"));
+    if (rows.count == 0) return;
+    const Hid id = openDataset(file, dataset);
+    const RowSelection s = selectRows(file, dataset, id, rows);
+    if (H5Dread(id.get(), memType, s.memory.get(), s.file.get(), H5P_DEFAULT, out) < 0)
+        fail(file.name, "cannot read dataset '" + dataset + "'");
 }
 
 void readDataset(const File& file, const std::string& dataset, hid_t memType, void* out, bool integerOnly)

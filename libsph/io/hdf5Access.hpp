@@ -25,6 +25,8 @@ using Shape = std::vector<hsize_t>;
 [[nodiscard]] File openForReading(const std::filesystem::path& path);
 [[nodiscard]] File openForUpdate(const std::filesystem::path& path, const std::string& name);
 [[nodiscard]] File create(const std::filesystem::path& path, const std::string& name);
+// The same with a file-access property list (io/mpiFileAccess.hpp: one file from every rank).
+[[nodiscard]] File create(const std::filesystem::path& path, const std::string& name, hid_t fileAccess);
 // Closes (and so flushes) the file; throws when HDF5 reports a failure.
 void close(File& file);
 
@@ -44,6 +46,21 @@ void writeDataset(const File& file, const std::string& dataset, hid_t fileType, 
 // Reads the whole dataset, converted to memType; `out` must hold all its elements. The file
 // type must be an integer (integerOnly) or an integer/float type.
 void readDataset(const File& file, const std::string& dataset, hid_t memType, void* out, bool integerOnly);
+
+// Rows [first, first + count) along a dataset's first axis.
+struct Rows {
+    hsize_t first = 0;
+    hsize_t count = 0;
+};
+// Creates `dataset` (fileType, shape; chunked and checksummed as writeDataset does) in a file that
+// does not hold it, and writes `rows` of it from `data` (rows.count rows, row-major) with the
+// transfer property list `transfer`. In a file every rank opened together each rank calls it with
+// the same dataset, types and shape, each with its own rows (none: count 0), and a collective list.
+void writeDatasetRows(const File& file, const std::string& dataset, hid_t fileType, hid_t memType,
+                      const void* data, const Shape& shape, Rows rows, hid_t transfer);
+// Reads `rows` of the dataset (all its columns), converted to memType, into `out`.
+void readDatasetRows(const File& file, const std::string& dataset, hid_t memType, void* out, bool integerOnly,
+                     Rows rows);
 void deleteDataset(const File& file, const std::string& dataset);
 
 void writeAttribute(const File& file, const std::string& attribute, double value);

@@ -53,10 +53,10 @@ template <int D> void checkParticleSet(const ParticleSet<D>& particles, const st
     }
 }
 
-template <int D> void checkStoredValues(const ParticleSet<D>& p, const std::string& file)
+template <int D> void checkStoredValues(const ParticleSet<D>& p, const std::string& file, std::size_t firstRow)
 {
     auto fail = [&](const std::string& dataset, std::size_t row, const std::string& what) {
-        throw Error(file + ": dataset '" + dataset + "' row " + std::to_string(row) + " (particle id " +
+        throw Error(file + ": dataset '" + dataset + "' row " + std::to_string(firstRow + row) + " (particle id " +
                     std::to_string(p.id[row]) + ") " + what);
     };
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -74,12 +74,12 @@ template <int D> void checkStoredValues(const ParticleSet<D>& p, const std::stri
     for (std::size_t k = 1; k < order.size(); ++k)
         if (p.id[order[k]] == p.id[order[k - 1]])
             throw Error(file + ": dataset 'id' holds " + std::to_string(p.id[order[k]]) + " twice (rows " +
-                        std::to_string(std::min(order[k], order[k - 1])) + " and " +
-                        std::to_string(std::max(order[k], order[k - 1])) + ")");
+                        std::to_string(firstRow + std::min(order[k], order[k - 1])) + " and " +
+                        std::to_string(firstRow + std::max(order[k], order[k - 1])) + ")");
 }
 
-template void checkStoredValues<2>(const ParticleSet<2>&, const std::string&);
-template void checkStoredValues<3>(const ParticleSet<3>&, const std::string&);
+template void checkStoredValues<2>(const ParticleSet<2>&, const std::string&, std::size_t);
+template void checkStoredValues<3>(const ParticleSet<3>&, const std::string&, std::size_t);
 template void checkParticleSet<2>(const ParticleSet<2>&, const std::string&);
 template void checkParticleSet<3>(const ParticleSet<3>&, const std::string&);
 

@@ -25,7 +25,9 @@ template <int D> void checkParticleSet(const ParticleSet<D>& particles, const st
 // The values no state of the toolkit holds: a non-finite position, velocity, density, pressure
 // or mass, a mass or density <= 0, one id twice. Throws "<file>: dataset 'mass' row 17 (particle
 // id 17) is -1, expected a positive mass". The solver and the utilities call it on every state they
-// read (the file readers do not: they give back whatever bits a file holds).
-template <int D> void checkStoredValues(const ParticleSet<D>& particles, const std::string& file);
+// read (the file readers do not: they give back whatever bits a file holds). `particles` are the
+// file's rows from `firstRow` on (a rank's share: the rows named are the file's).
+template <int D>
+void checkStoredValues(const ParticleSet<D>& particles, const std::string& file, std::size_t firstRow = 0);
 
 } // namespace sph::io

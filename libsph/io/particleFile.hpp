@@ -3,6 +3,8 @@
 // dimension, dx, model, version. Written to a temporary name, then renamed.
 #pragma once
 #include "core/particleSet.hpp"
+#include "parallel/communicator.hpp"
+#include "parallel/idOrder.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -16,6 +18,16 @@ namespace sph::io {
 // the set (scalarFields, vectorFields) become datasets of the same name.
 template <int D>
 void writeParticleFile(const std::filesystem::path& file, const ParticleSet<D>& particles, const StateInfo& info);
+
+// The same file from every rank of a parallel run (docs/parallel.md, "Output"): each rank gives its
+// block of the global id order (parallel/idOrder.hpp), rows [rows.first, + rows.count) of
+// rows.total, the same `info` and the same optional fields on every rank; the datasets are written
+// collectively through MPI-IO (a build with SPH_WITH_MPI). Atomic as above: rank 0 names the
+// temporary and renames it, after every rank has read its rows back. Collective; an error of any
+// rank is raised on every rank.
+template <int D>
+void writeParticleFileCollective(const Communicator& comm, const std::filesystem::path& file,
+                                 const ParticleSet<D>& block, const IdBlock& rows, const StateInfo& info);
 
 // Reads the `dimension` attribute; throws sph::Error naming the file when it is not a
 // particle file (missing, truncated, not HDF5, no dimension attribute).
@@ -37,6 +49,12 @@ struct ParticleFileHeader {
 // field maps (N rows: scalar; N x D: vector). Throws sph::Error naming file and dataset.
 template <int D>
 [[nodiscard]] ParticleSet<D> readParticleFile(const std::filesystem::path& file, StateInfo& info);
+
+// Rows [first, first + count) of a particle file (a rank's share of a parallel run's start), with
+// the attributes and the checks of readParticleFile (the shapes are the whole file's).
+template <int D>
+[[nodiscard]] ParticleSet<D> readParticleFileRows(const std::filesystem::path& file, StateInfo& info,
+                                                  std::uint64_t first, std::uint64_t count);
 
 // Adds or replaces one optional dataset (utilities use this: they never touch the solver's
 // required datasets). `values` has N*components entries, row-major. Atomic as above.

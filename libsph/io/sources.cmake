@@ -4,6 +4,7 @@ list(APPEND SPH_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/durable.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stagedFolder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hdf5Access.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mpiFileAccess.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particleChecks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/caseAttributes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particleFileWrite.cpp

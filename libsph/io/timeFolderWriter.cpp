@@ -7,6 +7,7 @@
 #include "io/particleFile.hpp"
 #include "io/stagedFolder.hpp"
 #include "io/vtkOutput.hpp"
+#include "parallel/rankErrors.hpp"
 
 namespace sph::io {
 
@@ -28,6 +29,33 @@ void writeTimeFolder(const CaseDirectory& caseDir, const ParticleSet<D>& particl
     }
     // After the folder: the .pvd never names a time that is not complete on disk.
     if (vtk) refreshPvd(caseDir);
+}
+
+template <int D>
+void writeTimeFolder(const Communicator& comm, const CaseDirectory& caseDir, const ParticleSet<D>& block,
+                     const IdBlock& rows, const ParticleSet<D>* all, const StateInfo& info)
+{
+    const fs::path folder = caseDir.timeFolder(info.time);
+    const fs::path staging = stagingFolder(folder);
+    onFirstRank(comm, [&] {
+        if (beginStagedFolder(folder) != staging) throw Error(folder.string() + ": staged elsewhere than expected");
+    });
+    try {
+        onFirstRank(comm, [&] {
+            if (all) writeParticlesVtp<D>(staging / "particles.vtp", *all, info.time);
+        });
+        writeParticleFileCollective<D>(comm, staging / "particles.h5", block, rows, info);
+        onFirstRank(comm, [&] { publishStagedFolder(staging, folder); });
+    } catch (...) {
+        if (comm.rank() == 0) {
+            std::error_code ignored;
+            fs::remove_all(staging, ignored);
+        }
+        throw;
+    }
+    onFirstRank(comm, [&] {
+        if (all) refreshPvd(caseDir);
+    });
 }
 
 double storedTime(const TimeFolder& folder)
@@ -52,5 +80,9 @@ void refreshPvd(const CaseDirectory& caseDir) { refreshSeries(caseDir, caseDir.p
 
 template void writeTimeFolder<2>(const CaseDirectory&, const ParticleSet<2>&, const StateInfo&, bool);
 template void writeTimeFolder<3>(const CaseDirectory&, const ParticleSet<3>&, const StateInfo&, bool);
+template void writeTimeFolder<2>(const Communicator&, const CaseDirectory&, const ParticleSet<2>&, const IdBlock&,
+                                 const ParticleSet<2>*, const StateInfo&);
+template void writeTimeFolder<3>(const Communicator&, const CaseDirectory&, const ParticleSet<3>&, const IdBlock&,
+                                 const ParticleSet<3>*, const StateInfo&);
 
 } // namespace sph::io

@@ -57,8 +57,8 @@ FluidSolver<D>::FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std:
     : set_(std::move(particles)), setup_(std::move(setup)), model_(std::move(model)), kernel_(setup_.h),
       cells_(makeCells(setup_, kernel_.support())), time_(time), step_(step)
 {
-    fluidCount_ = set_.count(Kind::fluid);
-    particleCount_ = set_.size();
+    fluidCount_ = std::size_t(comm.sum(std::int64_t(set_.count(Kind::fluid))));
+    particleCount_ = std::size_t(comm.sum(std::int64_t(set_.size())));
     for (std::size_t i = 0; i < set_.size(); ++i)
         if (set_.kind[i] == Kind::wall) set_.velocity[i].setZero();   // walls rest in the tank frame
     if (comm.parallel()) {
@@ -102,6 +102,14 @@ template <int D> ParticleSet<D> FluidSolver<D>::gatherParticles(int root)
 {
     if (ranks_) return ranks_->gather(set_, root);
     sortById();
+    return set_;
+}
+
+template <int D> ParticleSet<D> FluidSolver<D>::idOrderBlock(IdBlock& rows)
+{
+    if (ranks_) return ranks_->idOrderBlock(set_, rows);
+    sortById();
+    rows = IdBlock{0, set_.size(), set_.size()};
     return set_;
 }
 

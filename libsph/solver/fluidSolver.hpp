@@ -53,8 +53,9 @@ template <int D> class FluidSolver {
 public:
     FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std::unique_ptr<ModelBase<D>> model, double time,
                 std::int64_t step);
-    // A parallel run (comm.size() > 1; docs/parallel.md): every rank gives the whole state, keeps
-    // its own particles and halo copies; every public call is then collective.
+    // A parallel run (comm.size() > 1; docs/parallel.md): every rank gives its share of the state
+    // (each particle on one rank, any split), keeps its own particles and halo copies; every public
+    // call is then collective.
     FluidSolver(ParticleSet<D> particles, SolverSetup<D> setup, std::unique_ptr<ModelBase<D>> model, double time,
                 std::int64_t step, const Communicator& comm);
 
@@ -79,6 +80,9 @@ public:
     // Every rank's own particles on rank `root` in id order (empty elsewhere); in a serial run a
     // copy of the particles in id order. Collective.
     [[nodiscard]] ParticleSet<D> gatherParticles(int root);
+    // This rank's block of the global id order (the rows it writes of a particles.h5; in a serial
+    // run every particle). Collective.
+    [[nodiscard]] ParticleSet<D> idOrderBlock(IdBlock& rows);
     // Lines for the log since the last call (rebalancing of the ranks).
     [[nodiscard]] std::vector<std::string> takeNotices() { return std::move(notices_); }
     // Puts the particles in id order, for output (the cell reordering stays invisible, and no

@@ -28,17 +28,8 @@ RankDistribution<D>::RankDistribution(const Communicator& comm, const Box<D>& do
 
 template <int D> void RankDistribution<D>::distribute(ParticleSet<D>& set)
 {
-    // Each particle counted once in the bisection: rank r weighs the particles k with k % ranks == r.
-    std::vector<Vec<D>> share;
-    std::vector<double> weights;
-    for (std::size_t i = std::size_t(comm_.rank()); i < set.size(); i += std::size_t(comm_.size())) {
-        share.push_back(set.position[i]);
-        weights.push_back(set.kind[i] == Kind::fluid ? 1.0 : 0.0);
-    }
-    decomposition_ = Decomposition<D>::bisect(comm_, domain_, periodic_, share, weights);
-    std::vector<std::uint8_t> keep(set.size());
-    for (std::size_t i = 0; i < set.size(); ++i) keep[i] = decomposition_.owner(set.position[i]) == comm_.rank();
-    keepParticles<D>(set, keep);
+    decomposition_ = Decomposition<D>::bisect(comm_, domain_, periodic_, set.position, fluidWeights<D>(set, set.size()));
+    migrate<D>(comm_, decomposition_, set);
     addCopies(set);
 }
 
@@ -101,6 +92,14 @@ template <int D> ParticleSet<D> RankDistribution<D>::gather(const ParticleSet<D>
     std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return all.id[a] < all.id[b]; });
     reorder(all, byId);
     return all;
+}
+
+template <int D> ParticleSet<D> RankDistribution<D>::idOrderBlock(const ParticleSet<D>& set, IdBlock& rows) const
+{
+    ParticleSet<D> block = set;
+    keepParticles<D>(block, own_);
+    rows = sortIntoIdBlocks<D>(comm_, block);
+    return block;
 }
 
 template class RankDistribution<2>;

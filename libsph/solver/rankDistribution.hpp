@@ -11,6 +11,7 @@
 #include "neighbour/cellList.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/decomposition.hpp"
+#include "parallel/idOrder.hpp"
 #include "parallel/particleExchange.hpp"
 #include "stage/haloRefresh.hpp"
 
@@ -28,8 +29,9 @@ public:
     RankDistribution(const Communicator& comm, const Box<D>& domain, const std::array<bool, D>& periodic,
                      double haloWidth);
 
-    // From the whole state (every rank holds every particle): keeps this rank's own particles and
-    // adds the halo copies. Collective.
+    // From this rank's share of the state (every particle on one rank: the rows a rank read of the
+    // start file): the decomposition made, the particles sent to their owners, the halo copies
+    // added. Collective.
     void distribute(ParticleSet<D>& set);
     // At a step's start: the copies dropped, the decomposition rebalanced when needed, particles
     // that left this rank's box migrated, the copies added again. Returns a line for the log when
@@ -49,6 +51,9 @@ public:
     [[nodiscard]] std::size_t copies() const { return plan_.copiesReceived(); }
     // Every rank's own particles on rank `root`, by id (empty elsewhere). Collective.
     [[nodiscard]] ParticleSet<D> gather(const ParticleSet<D>& set, int root) const;
+    // This rank's block of the global id order of the own particles (the rows it writes of a
+    // particles.h5, parallel/idOrder.hpp). Collective.
+    [[nodiscard]] ParticleSet<D> idOrderBlock(const ParticleSet<D>& set, IdBlock& rows) const;
 
 private:
     void addCopies(ParticleSet<D>& set);

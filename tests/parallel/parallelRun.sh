@@ -154,6 +154,23 @@ case $check in
         n=$(grep -c "^sphFoam: error.*noSuchModel" refused.log || true)
         [ "$n" = 1 ] || { cat refused.log; fail "the unknown model is named $n times, expected once"; }
         echo "refused: exit $status, one message: $(grep "^sphFoam: error" refused.log)"
+        # An error of one rank: a negative density in the last row of the start file, which the
+        # last rank reads; one message naming that rank, the row and the particle, every rank ends.
+        setup damaged damBreak2D -set dx=0.01
+        "$source/etc/python" - damaged/0/particles.h5 <<'PY'
+import sys
+import h5py
+with h5py.File(sys.argv[1], "r+") as f:
+    f["density"][-1] = -1.0
+PY
+        rows=$(h5dump -H -d density damaged/0/particles.h5 | sed -n 's/.*SIMPLE { ( \([0-9]*\) ).*/\1/p')
+        status=0
+        timeout 120 "$mpirun" -n 2 sphFoam -parallel -case damaged -noVTK > damaged.log 2>&1 || status=$?
+        [ "$status" != 0 ] || fail "a parallel run from a damaged file exited 0"
+        [ "$status" != 124 ] || fail "the parallel run from a damaged file hung (killed by timeout)"
+        n=$(grep -c "^sphFoam: error: rank 1: 0/particles.h5: dataset 'density' row $((rows - 1)) (particle id" damaged.log || true)
+        [ "$n" = 1 ] || { cat damaged.log; fail "the damaged row is named $n times by rank 1, expected once"; }
+        echo "damaged: exit $status, one message: $(grep "^sphFoam: error" damaged.log)"
         # Ctrl-C on mpirun: every rank stops at the same step and the state is written.
         setup stopped damBreak2D -set dx=0.01
         status=0
