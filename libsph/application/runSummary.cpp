@@ -70,6 +70,8 @@ void writeRunSummary(const CaseDirectory& caseDir, const RunSummary& s)
        << "  \"step\": " << s.step << ",\n"
        << "  \"steps\": " << s.steps << ",\n"
        << "  \"wallTime\": " << number(s.wallTime) << ",\n"
+       << "  \"writes\": " << s.writes << ",\n"
+       << "  \"writeTime\": " << number(s.writeTime) << ",\n"
        << "  \"stepsPerSecond\": " << (ran ? number(steps / s.wallTime) : "null") << ",\n"
        << "  \"particleStepsPerSecond\": "
        << (ran ? number(steps * static_cast<double>(s.fluidParticles) / s.wallTime) : "null") << ",\n"

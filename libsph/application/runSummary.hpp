@@ -2,7 +2,8 @@
 // postProcessing/solverPerformance/<startTime>/runSummary.json, one JSON object, for scripts
 // (the bench studies read it instead of the log's "End:" line). Keys: application, version,
 // model, dimension, fluidParticles, wallParticles, threads (per rank), ranks (MPI), status (finished | stopped |
-// failed), signal, startTime, startStep, endTime, time, step, steps, wallTime [s],
+// failed), signal, startTime, startStep, endTime, time, step, steps, wallTime [s], writes and
+// writeTime [s] (the time folders written, and the wall time they took, within wallTime),
 // stepsPerSecond, particleStepsPerSecond, usPerParticlePerStage, guardCorrections,
 // guardEnergy [J], lastTimeFolder.
 #pragma once
@@ -25,6 +26,8 @@ struct RunSummary {
     double startTime = 0.0, endTime = 0.0, time = 0.0;
     std::int64_t startStep = 0, step = 0, steps = 0;
     double wallTime = 0.0;
+    std::int64_t writes = 0;
+    double writeTime = 0.0;
     std::int64_t guardCorrections = 0;
     double guardKinetic = 0.0, guardPotential = 0.0;
     std::string lastTimeFolder;

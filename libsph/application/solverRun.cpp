@@ -23,6 +23,7 @@
 #include "time/timeStep.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -206,6 +207,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
 
     double lastWritten = info.time;   // the start folder holds the start state
     auto write = [&](const char* why) {
+        const auto begin = std::chrono::steady_clock::now();
         StateInfo out;
         out.time = solver.time();
         out.step = solver.step();
@@ -233,6 +235,8 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
         }
         lastWritten = solver.time();
         summary.lastTimeFolder = timeName(solver.time());
+        summary.writes += 1;
+        summary.writeTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         std::cout << why << " time " << timeName(solver.time()) << " (step " << solver.step() << ")\n" << std::flush;
     };
 

@@ -251,6 +251,12 @@ double Communicator::max(double value) const
     return combine(allGather(std::vector<double>{value}), 1, size_, true)[0];
 }
 
+std::vector<double> Communicator::max(const std::vector<double>& values) const
+{
+    if (!parallel()) return values;
+    return combine(allGather(values), values.size(), size_, true);
+}
+
 double Communicator::min(double value) const { return -max(-value); }
 
 bool Communicator::any(bool value) const { return sum(std::int64_t(value ? 1 : 0)) > 0; }

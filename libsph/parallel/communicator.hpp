@@ -33,6 +33,7 @@ public:
     [[nodiscard]] std::vector<double> sum(const std::vector<double>& values) const;
     [[nodiscard]] std::vector<std::int64_t> sum(const std::vector<std::int64_t>& values) const;
     [[nodiscard]] double max(double value) const;
+    [[nodiscard]] std::vector<double> max(const std::vector<double>& values) const;
     [[nodiscard]] double min(double value) const;
     // True on every rank when it is true on any rank (an error on one rank stops all of them).
     [[nodiscard]] bool any(bool value) const;

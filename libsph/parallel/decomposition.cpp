@@ -128,8 +128,13 @@ template <int D> void Decomposition<D>::ranksNear(const Vec<D>& x, double width,
 
 double imbalance(const Communicator& comm, double localWeight)
 {
-    const double largest = comm.max(localWeight);
-    const double total = comm.sum(localWeight);
+    // One round: every rank's weight, the largest and the sum (in rank order) from them.
+    const std::vector<double> weights = comm.allGather(std::vector<double>{localWeight});
+    double largest = weights.front(), total = 0.0;
+    for (double w : weights) {
+        largest = std::max(largest, w);
+        total += w;
+    }
     return total > 0.0 ? largest * comm.size() / total : 1.0;
 }
 

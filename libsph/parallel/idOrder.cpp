@@ -14,13 +14,42 @@ namespace {
 
 constexpr std::int64_t noId = std::numeric_limits<std::int64_t>::max();
 
-// The indices of `ids` by increasing id (ties by index).
+// The positions k of `members` by increasing ids[members[k]] (ties by position).
+std::vector<std::size_t> orderById(const std::vector<std::int64_t>& ids, const std::vector<std::size_t>& members)
+{
+    std::vector<std::size_t> order(members.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return ids[members[a]] < ids[members[b]]; });
+    for (std::size_t& k : order) k = members[k];
+    return order;
+}
+
 std::vector<std::size_t> orderById(const std::vector<std::int64_t>& ids)
 {
-    std::vector<std::size_t> order(ids.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
-    return order;
+    std::vector<std::size_t> all(ids.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    return orderById(ids, all);
+}
+
+// The particles `indices` of `set`, in that order, field by field.
+template <int D> ParticleSet<D> selected(const ParticleSet<D>& set, const std::vector<std::size_t>& indices)
+{
+    auto pick = [&](const auto& from, auto& to) {
+        to.resize(indices.size());
+        for (std::size_t k = 0; k < indices.size(); ++k) to[k] = from[indices[k]];
+    };
+    ParticleSet<D> out;
+    pick(set.position, out.position);
+    pick(set.velocity, out.velocity);
+    pick(set.density, out.density);
+    pick(set.pressure, out.pressure);
+    pick(set.mass, out.mass);
+    pick(set.kind, out.kind);
+    pick(set.id, out.id);
+    for (const auto& [name, f] : set.scalarFields) pick(f, out.scalarFields[name]);
+    for (const auto& [name, f] : set.vectorFields) pick(f, out.vectorFields[name]);
+    return out;
 }
 
 // P - 1 ids that cut the id range into one interval per rank, from P regular samples of every
@@ -46,35 +75,42 @@ int destination(const std::vector<std::int64_t>& cuts, std::int64_t id)
 
 } // namespace
 
-template <int D> IdBlock sortIntoIdBlocks(const Communicator& comm, ParticleSet<D>& set)
+template <int D>
+ParticleSet<D> idOrderBlock(const Communicator& comm, const ParticleSet<D>& set, const std::vector<std::size_t>& members,
+                            IdBlock& rows)
 {
-    const std::vector<std::size_t> order = orderById(set.id);
+    const std::vector<std::size_t> order = orderById(set.id, members);
     ParticleSet<D> block;
-    for (const auto& [name, f] : set.scalarFields) block.scalarFields[name];
-    for (const auto& [name, f] : set.vectorFields) block.vectorFields[name];
     if (!comm.parallel()) {
-        unpackParticles<D>(block, packParticles<D>(set, order));
+        block = selected<D>(set, order);
     } else {
+        // Sent to the rank of each id's interval, this rank's own share kept in place.
         const std::vector<std::int64_t> cuts = splitters(comm, set.id, order);
         std::vector<std::vector<std::size_t>> to(std::size_t(comm.size()));
         for (std::size_t i : order) to[std::size_t(destination(cuts, set.id[i]))].push_back(i);
         std::vector<std::vector<char>> outgoing(to.size());
-        for (std::size_t r = 0; r < to.size(); ++r) outgoing[r] = packParticles<D>(set, to[r]);
-        ParticleSet<D> arrived;
-        for (const auto& [name, f] : set.scalarFields) arrived.scalarFields[name];
-        for (const auto& [name, f] : set.vectorFields) arrived.vectorFields[name];
+        for (std::size_t r = 0; r < to.size(); ++r)
+            if (int(r) != comm.rank()) outgoing[r] = packParticles<D>(set, to[r]);
+        ParticleSet<D> arrived = selected<D>(set, to[std::size_t(comm.rank())]);
         for (const auto& bytes : comm.exchange(outgoing)) unpackParticles<D>(arrived, bytes);
-        unpackParticles<D>(block, packParticles<D>(arrived, orderById(arrived.id)));
+        block = selected<D>(arrived, orderById(arrived.id));
     }
-    set = std::move(block);
-    const std::vector<std::int64_t> counts = comm.allGather(std::vector<std::int64_t>{std::int64_t(set.size())});
-    IdBlock b;
-    b.count = set.size();
+    const std::vector<std::int64_t> counts = comm.allGather(std::vector<std::int64_t>{std::int64_t(block.size())});
+    rows = IdBlock{0, block.size(), 0};
     for (int r = 0; r < comm.size(); ++r) {
-        if (r < comm.rank()) b.first += std::uint64_t(counts[std::size_t(r)]);
-        b.total += std::uint64_t(counts[std::size_t(r)]);
+        if (r < comm.rank()) rows.first += std::uint64_t(counts[std::size_t(r)]);
+        rows.total += std::uint64_t(counts[std::size_t(r)]);
     }
-    return b;
+    return block;
+}
+
+template <int D> IdBlock sortIntoIdBlocks(const Communicator& comm, ParticleSet<D>& set)
+{
+    std::vector<std::size_t> all(set.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    IdBlock rows;
+    set = idOrderBlock<D>(comm, set, all, rows);
+    return rows;
 }
 
 std::int64_t sharedId(const Communicator& comm, const std::vector<std::int64_t>& ids)
@@ -110,6 +146,10 @@ std::int64_t sharedId(const Communicator& comm, const std::vector<std::int64_t>&
     return shared == noId ? -1 : shared;
 }
 
+template ParticleSet<2> idOrderBlock<2>(const Communicator&, const ParticleSet<2>&, const std::vector<std::size_t>&,
+                                        IdBlock&);
+template ParticleSet<3> idOrderBlock<3>(const Communicator&, const ParticleSet<3>&, const std::vector<std::size_t>&,
+                                        IdBlock&);
 template IdBlock sortIntoIdBlocks<2>(const Communicator&, ParticleSet<2>&);
 template IdBlock sortIntoIdBlocks<3>(const Communicator&, ParticleSet<3>&);
 

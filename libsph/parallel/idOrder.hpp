@@ -22,6 +22,12 @@ struct IdBlock {
 // sorted by id, rank r's ids below rank r + 1's. Collective; one rank: the set sorted by id.
 template <int D> IdBlock sortIntoIdBlocks(const Communicator& comm, ParticleSet<D>& set);
 
+// The same for the particles `members` of every rank's `set` (the others, a rank's halo copies,
+// left out), as a new set; `set` is unchanged. Collective.
+template <int D>
+[[nodiscard]] ParticleSet<D> idOrderBlock(const Communicator& comm, const ParticleSet<D>& set,
+                                          const std::vector<std::size_t>& members, IdBlock& rows);
+
 // The smallest id that two particles share over all ranks' `ids`, or -1 (an id is never
 // negative in a checked set); the same on every rank. Collective.
 [[nodiscard]] std::int64_t sharedId(const Communicator& comm, const std::vector<std::int64_t>& ids);

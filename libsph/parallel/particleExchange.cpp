@@ -25,18 +25,6 @@ template <class T> T take(const std::vector<char>& b, std::size_t& at)
     return v;
 }
 
-template <int D> void putVec(std::vector<char>& b, const Vec<D>& v)
-{
-    for (int a = 0; a < D; ++a) put(b, v[a]);
-}
-
-template <int D> Vec<D> takeVec(const std::vector<char>& b, std::size_t& at)
-{
-    Vec<D> v;
-    for (int a = 0; a < D; ++a) v[a] = take<double>(b, at);
-    return v;
-}
-
 // A message starts with the names of the sender's named fields; the receiver adds those it lacks
 // (zero for its other particles) and reads the values into the fields of those names.
 template <int D> void putHeader(const ParticleSet<D>& set, std::vector<char>& b)
@@ -77,25 +65,10 @@ template <int D> NamedSlots takeHeader(ParticleSet<D>& set, const std::vector<ch
     return slots;
 }
 
-template <int D> void packFields(const ParticleSet<D>& set, std::size_t i, std::vector<char>& b)
+// The bytes of one particle after the header's names: id, mass, kind, then the fields.
+template <int D> std::size_t particleBytes(std::size_t scalars, std::size_t vectors)
 {
-    putVec<D>(b, set.position[i]);
-    putVec<D>(b, set.velocity[i]);
-    put(b, set.density[i]);
-    put(b, set.pressure[i]);
-    for (const auto& [name, f] : set.scalarFields) put(b, f[i]);
-    for (const auto& [name, f] : set.vectorFields) putVec<D>(b, f[i]);
-}
-
-template <int D>
-void unpackFields(ParticleSet<D>& set, std::size_t i, const NamedSlots& slots, const std::vector<char>& b, std::size_t& at)
-{
-    set.position[i] = takeVec<D>(b, at);
-    set.velocity[i] = takeVec<D>(b, at);
-    set.density[i] = take<double>(b, at);
-    set.pressure[i] = take<double>(b, at);
-    for (const std::string& name : slots.scalars) set.scalarFields[name][i] = take<double>(b, at);
-    for (const std::string& name : slots.vectors) set.vectorFields[name][i] = takeVec<D>(b, at);
+    return sizeof(std::int64_t) + sizeof(double) + sizeof(std::uint8_t) + (2 * D + 2 + scalars + D * vectors) * sizeof(double);
 }
 
 } // namespace
@@ -104,11 +77,31 @@ template <int D> std::vector<char> packParticles(const ParticleSet<D>& set, cons
 {
     std::vector<char> bytes;
     putHeader<D>(set, bytes);
+    std::vector<const std::vector<double>*> scalars;
+    std::vector<const std::vector<Vec<D>>*> vectors;
+    for (const auto& [name, f] : set.scalarFields) scalars.push_back(&f);
+    for (const auto& [name, f] : set.vectorFields) vectors.push_back(&f);
+    const std::size_t each = particleBytes<D>(scalars.size(), vectors.size());
+    const std::size_t at = bytes.size();
+    bytes.resize(at + each * indices.size());
+    char* out = bytes.data() + at;
+    auto write = [&out](const auto& v) {
+        std::memcpy(out, &v, sizeof v);
+        out += sizeof v;
+    };
+    auto writeVec = [&](const Vec<D>& v) {
+        for (int a = 0; a < D; ++a) write(v[a]);
+    };
     for (std::size_t i : indices) {
-        put(bytes, set.id[i]);
-        put(bytes, set.mass[i]);
-        put(bytes, static_cast<std::uint8_t>(set.kind[i]));
-        packFields<D>(set, i, bytes);
+        write(set.id[i]);
+        write(set.mass[i]);
+        write(static_cast<std::uint8_t>(set.kind[i]));
+        writeVec(set.position[i]);
+        writeVec(set.velocity[i]);
+        write(set.density[i]);
+        write(set.pressure[i]);
+        for (const auto* f : scalars) write((*f)[i]);
+        for (const auto* f : vectors) writeVec((*f)[i]);
     }
     return bytes;
 }
@@ -118,14 +111,37 @@ template <int D> void unpackParticles(ParticleSet<D>& set, const std::vector<cha
     if (bytes.empty()) return;
     std::size_t at = 0;
     const NamedSlots slots = takeHeader<D>(set, bytes, at);
-    while (at < bytes.size()) {
-        const auto id = take<std::int64_t>(bytes, at);
-        const auto mass = take<double>(bytes, at);
-        const auto kind = take<std::uint8_t>(bytes, at);
-        if (kind > static_cast<std::uint8_t>(Kind::wall)) throw Error("particle exchange: particle id " + std::to_string(id) + " arrived with an unknown kind");
-        const std::size_t i = set.add(Vec<D>::Zero(), Vec<D>::Zero(), 0.0, 0.0, mass, static_cast<Kind>(kind));
-        set.id[i] = id;
-        unpackFields<D>(set, i, slots, bytes, at);
+    const std::size_t each = particleBytes<D>(slots.scalars.size(), slots.vectors.size());
+    if ((bytes.size() - at) % each != 0) throw Error("particle exchange: a message ends inside a particle");
+    const std::size_t count = (bytes.size() - at) / each;
+    std::vector<std::vector<double>*> scalars;
+    std::vector<std::vector<Vec<D>>*> vectors;
+    for (const std::string& name : slots.scalars) scalars.push_back(&set.scalarFields[name]);
+    for (const std::string& name : slots.vectors) vectors.push_back(&set.vectorFields[name]);
+    const std::size_t first = set.size();
+    set.resize(first + count);   // named fields the message lacks: zero for its particles
+    const char* in = bytes.data() + at;
+    auto read = [&in](auto& v) {
+        std::memcpy(&v, in, sizeof v);
+        in += sizeof v;
+    };
+    auto readVec = [&](Vec<D>& v) {
+        for (int a = 0; a < D; ++a) read(v[a]);
+    };
+    for (std::size_t i = first; i < first + count; ++i) {
+        read(set.id[i]);
+        read(set.mass[i]);
+        std::uint8_t kind = 0;
+        read(kind);
+        if (kind > static_cast<std::uint8_t>(Kind::wall))
+            throw Error("particle exchange: particle id " + std::to_string(set.id[i]) + " arrived with an unknown kind");
+        set.kind[i] = static_cast<Kind>(kind);
+        readVec(set.position[i]);
+        readVec(set.velocity[i]);
+        read(set.density[i]);
+        read(set.pressure[i]);
+        for (auto* f : scalars) read((*f)[i]);
+        for (auto* f : vectors) readVec((*f)[i]);
     }
 }
 
@@ -271,17 +287,21 @@ template <int D> void updateHaloState(const Communicator& comm, const HaloPlan& 
     }
 }
 
-void updateHaloValues(const Communicator& comm, const HaloPlan& plan, void* values, std::size_t bytes)
+void updateHaloValues(const Communicator& comm, const HaloPlan& plan, const std::vector<HaloValues>& arrays)
 {
-    auto* data = static_cast<char*>(values);
+    std::size_t bytes = 0;   // of one particle's values, array after array
+    for (const HaloValues& a : arrays) bytes += a.bytes;
     const auto ranks = std::size_t(comm.size());
     std::vector<std::vector<char>> outgoing(ranks);
     for (std::size_t r = 0; r < ranks; ++r) {
         outgoing[r].resize(plan.sendIndex()[r].size() * bytes);
         char* out = outgoing[r].data();
-        for (std::size_t i : plan.sendIndex()[r]) {
-            std::memcpy(out, data + i * bytes, bytes);
-            out += bytes;
+        for (const HaloValues& a : arrays) {
+            const auto* data = static_cast<const char*>(a.values);
+            for (std::size_t i : plan.sendIndex()[r]) {
+                std::memcpy(out, data + i * a.bytes, a.bytes);
+                out += a.bytes;
+            }
         }
     }
     std::vector<std::size_t> expected(ranks);
@@ -292,9 +312,12 @@ void updateHaloValues(const Communicator& comm, const HaloPlan& plan, void* valu
         if (incoming[r].size() != plan.receiveIndex()[r].size() * bytes)
             throw Error("halo update: rank " + std::to_string(r) + " sent another number of values than planned");
         const char* in = incoming[r].data();
-        for (std::size_t i : plan.receiveIndex()[r]) {
-            std::memcpy(data + i * bytes, in, bytes);
-            in += bytes;
+        for (const HaloValues& a : arrays) {
+            auto* data = static_cast<char*>(a.values);
+            for (std::size_t i : plan.receiveIndex()[r]) {
+                std::memcpy(data + i * a.bytes, in, a.bytes);
+                in += a.bytes;
+            }
         }
     }
 }

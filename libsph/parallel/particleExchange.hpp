@@ -51,8 +51,13 @@ HaloPlan appendHalo(const Communicator& comm, const Decomposition<D>& decomposit
 // one round of messages to the ranks concerned.
 template <int D> void updateHaloState(const Communicator& comm, const HaloPlan& plan, ParticleSet<D>& set);
 
-// The same for one array of `bytes`-byte elements, one per local particle (trivially copyable).
-void updateHaloValues(const Communicator& comm, const HaloPlan& plan, void* values, std::size_t bytes);
+// The same for arrays of one element per local particle (values, bytes per element; trivially
+// copyable), all of them in one round.
+struct HaloValues {
+    void* values = nullptr;
+    std::size_t bytes = 0;
+};
+void updateHaloValues(const Communicator& comm, const HaloPlan& plan, const std::vector<HaloValues>& arrays);
 
 // Removes the halo copies: keeps the particles whose index `keep` marks (own particles), in order.
 template <int D> void keepParticles(ParticleSet<D>& set, const std::vector<std::uint8_t>& keep);

@@ -92,10 +92,12 @@ template <int D> void FluidSolver<D>::resizeStageStorage()
 
 template <int D> double FluidSolver<D>::largestFluidSpeed() const
 {
+    if (largestSpeed_ >= 0.0) return largestSpeed_;
     double uMax = 0.0;
     for (std::size_t i = 0; i < set_.size(); ++i)
         if (set_.kind[i] == Kind::fluid && owns(i)) uMax = std::max(uMax, set_.velocity[i].norm());
-    return largestOwn(uMax);
+    largestSpeed_ = largestOwn(uMax);
+    return largestSpeed_;
 }
 
 template <int D> ParticleSet<D> FluidSolver<D>::gatherParticles(int root)
@@ -167,10 +169,13 @@ template <int D> void FluidSolver<D>::evaluate(double t, int stage, double dt)
     // body force g - a_tank of this stage.
     Vec<D> aTank = Vec<D>::Zero();
     if (setup_.tank) {
-        double force = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (set_.kind[i] == Kind::fluid && owns(i)) force += set_.mass[i] * (rates_.dudt[i] + fluid.g).dot(setup_.up);
-        fluidForce_ = ranks_ ? ranks_->comm().sum(force) : force;
+        // Only a coupled motion (one with a state) reacts to the force: a prescribed one is not given it.
+        if (setup_.tank->hasState()) {
+            double force = 0.0;
+            for (std::size_t i = 0; i < n; ++i)
+                if (set_.kind[i] == Kind::fluid && owns(i)) force += set_.mass[i] * (rates_.dudt[i] + fluid.g).dot(setup_.up);
+            fluidForce_ = ranks_ ? ranks_->comm().sum(force) : force;
+        }
         aTank = setup_.tank->stage(stage, t, dt, fluidForce_).acceleration * setup_.up;
     }
     stageTankAcceleration_ = aTank;
@@ -184,6 +189,7 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     rebuildNeighbours();
     const std::size_t n = set_.size();
     const double uMax = largestFluidSpeed();
+    largestSpeed_ = -1.0;   // the step changes the velocities (a failed one restores them: known again on demand)
 
     for (std::size_t i = 0; i < n; ++i) {
         r0_[i] = set_.position[i];
@@ -197,10 +203,12 @@ template <int D> double FluidSolver<D>::advance(double targetTime)
     double aMax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
         if (set_.kind[i] == Kind::fluid && owns(i)) aMax = std::max(aMax, rates_.dudt[i].norm());
-    aMax = largestOwn(aMax);
+    // The step's three maxima over the ranks in one reduction (stage 0's eddy viscosity and diffusivity).
+    std::vector<double> largest{aMax, preparation_.maxEddyViscosity(), preparation_.maxDiffusivity()};
+    if (ranks_) largest = ranks_->comm().max(largest);
+    aMax = largest[0];
     const TimeStepLimits limits{setup_.cfl, setup_.h, setup_.fluid.c0,
-                                std::max(setup_.fluid.nu + preparation_.maxEddyViscosity(), preparation_.maxDiffusivity()),
-                                model_->constants().diffusionRate};
+                                std::max(setup_.fluid.nu + largest[1], largest[2]), model_->constants().diffusionRate};
     stableStep_ = limitedTimeStep(limits, uMax, aMax);
     const double stable = stableStep_.dt;
     const double rest = targetTime - t0;
@@ -339,9 +347,7 @@ template <int D> void FluidSolver<D>::refreshWallCopies()
     // The wall filling reads the fluid near each wall particle: a wall copy at the halo's edge
     // takes its owner's values.
     if (!ranks_) return;
-    (*ranks_)(set_.pressure);
-    (*ranks_)(set_.density);
-    (*ranks_)(viscousVelocity_);
+    (*ranks_)(set_.pressure, set_.density, viscousVelocity_);
 }
 
 template <int D> void FluidSolver<D>::sortById()

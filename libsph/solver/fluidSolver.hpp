@@ -74,7 +74,7 @@ public:
     [[nodiscard]] const ParticleSet<D>& particles() const { return set_; }
     // The particles of every rank (fluid and wall), and the largest fluid speed of the run.
     [[nodiscard]] std::size_t particleCount() const { return particleCount_; }
-    [[nodiscard]] double largestFluidSpeed() const;
+    [[nodiscard]] double largestFluidSpeed() const;   // kept until the next step (one reduction a step)
     // The parallel run's ranks (null in a serial run).
     [[nodiscard]] const RankDistribution<D>* ranks() const { return ranks_.get(); }
     // Every rank's own particles on rank `root` in id order (empty elsewhere); in a serial run a
@@ -94,8 +94,8 @@ public:
     [[nodiscard]] SolverView<D> view() const;
     // The tank's kinematics now (all zero for a tank at rest).
     [[nodiscard]] TankKinematics tank() const;
-    // The force along up on the fluid from the walls and gravity at the latest RK stage (what a
-    // coupled tank motion reacts to); stored with an sdof state for restarts.
+    // The force along up on the fluid from the walls and gravity at the latest RK stage of a coupled
+    // tank motion (what it reacts to; 0 for a prescribed motion); stored with an sdof state for restarts.
     [[nodiscard]] double fluidForce() const { return fluidForce_; }
     // Wall-guard corrections so far in this run; the kinetic energy their removed wall-normal
     // velocities took out and the potential energy EP = -sum m g.r their mirrored positions put in
@@ -111,7 +111,12 @@ public:
     {
         return ranks_ ? ranks_->comm().sum(guardPotential_) : guardPotential_;
     }
-    [[nodiscard]] double guardEnergy() const { return guardKineticEnergy() - guardPotentialEnergy(); }
+    [[nodiscard]] double guardEnergy() const
+    {
+        if (!ranks_) return guardKinetic_ - guardPotential_;
+        const std::vector<double> both = ranks_->comm().sum(std::vector<double>{guardKinetic_, guardPotential_});
+        return both[0] - both[1];
+    }
     // Refreshes wall values and pressure for the current state (for output and analysis).
     void refreshDerivedFields();
     // Registers an observer of every RK stage (not owned; must outlive the solver's steps).
@@ -147,6 +152,7 @@ private:
     std::int64_t step_;
     double lastDt_ = 0.0;
     LimitedTimeStep stableStep_;
+    mutable double largestSpeed_ = -1.0;   // largestFluidSpeed() of the current state; < 0: not known
     std::size_t fluidCount_ = 0;
     std::size_t particleCount_ = 0;
     std::unique_ptr<RankDistribution<D>> ranks_;

@@ -72,9 +72,11 @@ template <int D> void RankDistribution<D>::refreshCopies(ParticleSet<D>& set) co
     updateHaloState<D>(comm_, plan_, set);
 }
 
-template <int D> void RankDistribution<D>::refresh(void* values, std::size_t bytes) const
+template <int D> void RankDistribution<D>::refresh(std::initializer_list<HaloArray> arrays) const
 {
-    updateHaloValues(comm_, plan_, values, bytes);
+    std::vector<HaloValues> values;
+    for (const HaloArray& a : arrays) values.push_back({a.values, a.bytes});
+    updateHaloValues(comm_, plan_, values);
 }
 
 template <int D> ParticleSet<D> RankDistribution<D>::gather(const ParticleSet<D>& set, int root) const
@@ -96,10 +98,10 @@ template <int D> ParticleSet<D> RankDistribution<D>::gather(const ParticleSet<D>
 
 template <int D> ParticleSet<D> RankDistribution<D>::idOrderBlock(const ParticleSet<D>& set, IdBlock& rows) const
 {
-    ParticleSet<D> block = set;
-    keepParticles<D>(block, own_);
-    rows = sortIntoIdBlocks<D>(comm_, block);
-    return block;
+    std::vector<std::size_t> mine;
+    for (std::size_t i = 0; i < set.size(); ++i)
+        if (own_[i]) mine.push_back(i);
+    return sph::idOrderBlock<D>(comm_, set, mine, rows);
 }
 
 template class RankDistribution<2>;

@@ -41,8 +41,8 @@ public:
     void reordered(const std::vector<std::size_t>& order);
     // The copies take their owners' position, velocity and density (after an RK stage). Collective.
     void refreshCopies(ParticleSet<D>& set) const;
-    // The copies take their owners' values of one array (HaloRefresh). Collective.
-    void refresh(void* values, std::size_t bytes) const override;
+    // The copies take their owners' values of the arrays, in one round (HaloRefresh). Collective.
+    void refresh(std::initializer_list<HaloArray> arrays) const override;
 
     [[nodiscard]] bool owns(std::size_t i) const { return own_[i] != 0; }
     [[nodiscard]] const std::vector<std::uint8_t>& own() const { return own_; }

@@ -13,7 +13,7 @@ namespace sph {
 namespace {
 
 // out_i = scale2 ||D_i|| for fluid particles, 0 for walls (the closures of docs/theory.md "LES closure");
-// returns the largest value, for the time-step limit.
+// returns the largest value of this rank's own particles, for the time-step limit.
 // (upper > 0: capped at upper.)
 template <int D>
 double scaledStrainRate(const ParticleSet<D>& set, const std::vector<Mat<D>>& velocityGradient, double scale2,
@@ -26,7 +26,7 @@ double scaledStrainRate(const ParticleSet<D>& set, const std::vector<Mat<D>>& ve
         if (upper > 0.0) out[i] = std::min(out[i], upper);
         if (!ranks || ranks->owns(i)) largest = std::max(largest, out[i]);
     }
-    return ranks ? ranks->comm().max(largest) : largest;
+    return largest;
 }
 
 } // namespace
@@ -66,8 +66,9 @@ void StagePreparation<D>::prepare(const ModelBase<D>& model, ParticleSet<D>& set
         if (wantVelocity) f.velocityGradient = velocityGradient_.data();
         // The pair loop reads a neighbour's gradients, and the eddy viscosity and diffusivity below
         // come from the velocity gradient: the halo copies take their owners' gradients.
-        if (ranks && wantDensity) (*ranks)(densityGradient_);
-        if (ranks && wantVelocity) (*ranks)(velocityGradient_);
+        if (ranks && wantDensity && wantVelocity) (*ranks)(densityGradient_, velocityGradient_);
+        else if (ranks && wantDensity) (*ranks)(densityGradient_);
+        else if (ranks && wantVelocity) (*ranks)(velocityGradient_);
     }
     if (wantEddy) {
         // LES closure (docs/theory.md "LES closure"): nu_T,i = (Cs l)^2 ||D_i||; walls 0.

@@ -19,14 +19,17 @@ public:
     // (eddyViscosity, freeSurface, normal, shiftingVelocity) are kept in the particle set, so
     // they follow its reordering and are written with it. detectSurface false keeps the
     // free-surface fields of the previous call (the same particles in the same order: the
-    // later stages of one step). In a parallel run (`ranks`) the largest values (the shift's
-    // velocity scale, the time-step limits) are those of every rank's own particles.
+    // later stages of one step). In a parallel run (`ranks`) the shift's velocity scale is that of
+    // every rank's own particles; the time-step limits below are this rank's (the solver reduces
+    // them with its other maxima in one round).
     void prepare(const ModelBase<D>& model, ParticleSet<D>& set, const CellList<D>& cells,
                  const WendlandC2<D>& kernel, double dx, StageFields<D>& f, bool detectSurface = true,
                  const RankDistribution<D>* ranks = nullptr);
 
+    // The largest eddy viscosity of this rank's own particles (0 without LES).
     [[nodiscard]] double maxEddyViscosity() const { return maxEddyViscosity_; }
-    // The largest adaptive density diffusivity delta_i (0 without it): an explicit diffusion too.
+    // The largest adaptive density diffusivity delta_i of this rank's own particles (0 without it):
+    // an explicit diffusion too.
     [[nodiscard]] double maxDiffusivity() const { return maxDiffusivity_; }
     // The shifting velocity of the last prepared stage, or null when the model has none.
     [[nodiscard]] const std::vector<Vec<D>>* shiftingVelocity(const ParticleSet<D>& set) const;

@@ -141,6 +141,16 @@ TEST_CASE("sphFoam writes a run summary (postProcessing/solverPerformance/<start
     CHECK(std::stoll(m[1]) > 0);
     REQUIRE(std::regex_search(json, m, std::regex("\"step\": (\\d+)")));
     CHECK(std::stoll(m[1]) > 0);
+    // The time folders it wrote (one per written time after the start) and the time they took.
+    std::size_t written = 0;
+    for (const auto& e : fs::directory_iterator(c))
+        if (e.is_directory() && fs::exists(e.path() / "particles.h5") && e.path().filename() != "0") ++written;
+    CHECK(json.find("\"writes\": " + std::to_string(written) + ",") != std::string::npos);
+    REQUIRE(std::regex_search(json, m, std::regex("\"writeTime\": ([0-9.e+-]+)")));
+    const double writeTime = std::stod(m[1]);
+    REQUIRE(std::regex_search(json, m, std::regex("\"wallTime\": ([0-9.e+-]+)")));
+    CHECK(writeTime > 0.0);
+    CHECK(writeTime < std::stod(m[1]));
 
     // Continued from 0.02 and stopped by nothing: a second summary for the second segment.
     const auto r = runTool("sphFoam", "-case '" + c.string() + "' -set endTime=0.03 -set model=deltaSPH");

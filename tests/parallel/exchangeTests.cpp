@@ -176,6 +176,7 @@ TEST_CASE("a halo update carries the owners' current values", "[parallel]")
     CHECK(std::size_t(std::count(isCopy.begin(), isCopy.end(), 1)) == set.size() - own);
     // The owners change their particles; the copies are stale until the update.
     std::vector<double> value(set.size(), -1.0);
+    std::vector<Vec<2>> gradient(set.size(), Vec<2>::Zero());   // another element size, the same round
     for (std::size_t i = 0; i < set.size(); ++i) {
         if (isCopy[i]) continue;
         set.density[i] = 2000.0 + double(set.id[i]);
@@ -183,13 +184,17 @@ TEST_CASE("a halo update carries the owners' current values", "[parallel]")
         set.velocity[i][1] = -double(set.id[i]);
         set.pressure[i] = 5.0;
         value[i] = 0.25 * double(set.id[i]);
+        gradient[i] = Vec<2>(double(set.id[i]), 3.0);
     }
     updateHaloState<2>(comm, plan, set);
-    updateHaloValues(comm, plan, value.data(), sizeof(double));
+    const std::uint64_t rounds = Communicator::communicationRounds();
+    updateHaloValues(comm, plan, {{value.data(), sizeof(double)}, {gradient.data(), sizeof(Vec<2>)}});
+    CHECK(Communicator::communicationRounds() - rounds == (MpiSession::active() ? 1u : 0u));   // one round for both
     for (std::size_t i = 0; i < set.size(); ++i) {
         CHECK(set.density[i] == 2000.0 + double(set.id[i]));
         CHECK(set.velocity[i][1] == -double(set.id[i]));
         CHECK(value[i] == 0.25 * double(set.id[i]));
+        CHECK(gradient[i] == Vec<2>(double(set.id[i]), 3.0));
         if (isCopy[i]) CHECK(set.pressure[i] == 0.0);   // not carried by the state update
     }
 }
