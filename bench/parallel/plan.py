@@ -21,8 +21,11 @@ T threads:  t = 4 c1 n_r (1 + h) / (T e_T) + t_comm, where
 Steps: two heave periods take 330 N steps at CFL 0.5 (measured: 16 419 at N = 50 in 2D, 3 365 per two
 periods at N = 10 in 3D). Fluid particles: 2 N^2 in 2D, 2 N^3 in 3D (the tank's fill). Memory per
 rank: 780 B per particle in 2D, 1 600 B in 3D (the performance page's deltaStarSPH at hdx 2 in 2D;
-3D: its candidate list about twice as long, an estimate), own and copies, plus the whole state on rank
-0 for the write (150 B per particle in 2D, 200 in 3D).
+3D: its candidate list about twice as long, an estimate), own and copies. A write: particles.h5 from
+every rank (parallel HDF5), 78 B per particle in 2D and 100 in 3D (the anchor's 25 MB for 320 k
+fluid particles and its walls; 3D one more coordinate and velocity component), at the measured
+two-rank rate of the write page's CSV per rank-pair up to a file-system bandwidth of 5 GB/s; the .vtp
+(VTK output on) gathers every particle on rank 0 (150 B per particle in 2D, 200 in 3D).
 """
 import csv
 import math
@@ -33,7 +36,9 @@ BANDWIDTH = 5e9                  # B/s between ranks
 LATENCY = 5e-6                   # s per collective and log2(ranks)
 HDX = 2.0                        # h / dx of deltaStarSPH
 BYTES = {2: 780.0, 3: 1600.0}    # per particle on a rank
-GATHER = {2: 150.0, 3: 200.0}    # per particle on rank 0 for the write
+GATHER = {2: 150.0, 3: 200.0}    # per particle on rank 0 for the .vtp
+FILE = {2: 78.0, 3: 100.0}       # bytes of particles.h5 per particle
+FILE_BANDWIDTH = 5e9             # B/s of a parallel file system, the ceiling of a collective write
 MODEL_RATIO_3D = 1.53            # deltaStarSPH / deltaSPH instructions per stage (heave, energy on)
 
 
@@ -51,8 +56,17 @@ def halo(side, width, dim):
     return ((side + 2.0 * width) ** dim - side ** dim) / side ** dim
 
 
+def write_rate(path):
+    """MB/s of the two-rank particles.h5 write (write.csv next to measured.csv)."""
+    for r in csv.DictReader(open(path)):
+        if int(r["ranks"]) == 2 and r["output"] == "particles.h5":
+            return float(r["MB/s"]) * 1e6
+    sys.exit("%s: no two-rank particles.h5 row" % path)
+
+
 def main():
     row = measured(sys.argv[1])
+    rate2 = write_rate(sys.argv[1].replace("measured.csv", "write.csv"))
     heave1, heave2t = row("heave tank", 1, 1), row("heave tank", 1, 2)
     dam1, dam2t = row("3D dam break", 1, 1), row("3D dam break", 1, 2)
     cost = {2: float(heave1["us per particle and stage"]) * 1e-6,
@@ -62,8 +76,8 @@ def main():
     collectives = float(row("heave tank", 2, 1)["rounds of messages per step"])
     w = csv.writer(sys.stdout, lineterminator="\n")
     w.writerow(["run", "fluid particles", "steps (two periods)", "cores", "ranks x threads", "particles per rank",
-                "halo copies per particle", "memory per rank [GB]", "rank 0 write buffer [GB]", "communication share",
-                "predicted wall time [h]"])
+                "halo copies per particle", "memory per rank [GB]", "particles.h5 [GB]", "one write [s]",
+                "rank 0 buffer for a .vtp [GB]", "communication share", "predicted wall time [h]"])
     for dim, N in ((2, 400), (2, 800), (3, 100), (3, 200)):
         n = 2.0 * N ** dim
         steps = 330.0 * N
@@ -75,8 +89,10 @@ def main():
             stage = 8.0 * (2 * dim + 1) + (16.0 + 8.0 * dim) + 8.0 * dim + 8.0 * dim * dim + 8.0 * dim
             bytes_ = own * h * ((73.0 + 16.0 * dim) + 4.0 * stage)
             comm = bytes_ / BANDWIDTH + collectives * LATENCY * math.log2(ranks)
+            write = n * FILE[dim] / min(FILE_BANDWIDTH, rate2 * ranks / 2.0)
             w.writerow(["%dD heave N = %d" % (dim, N), "%.3g" % n, "%.3g" % steps, cores, "%d x %d" % (ranks, THREADS),
                         "%.3g" % own, "%.2f" % h, "%.2f" % (own * (1.0 + h) * BYTES[dim] / 1e9),
+                        "%.2f" % (n * FILE[dim] / 1e9), "%.2g" % write,
                         "%.2f" % (n * GATHER[dim] / 1e9), "%.0f %%" % (100.0 * comm / (compute + comm)),
                         "%.3g" % (steps * (compute + comm) / 3600.0)])
 

@@ -4,7 +4,8 @@
 # break (deltaSPH, hdx 1.4142, dx 0.005 and 0.0025: 80 k and 320 k fluid particles, 41 steps), the
 # 3D dam break of the performance page (deltaSPH, hdx 2, dx 0.015: 117 k fluid, 11 steps) and the
 # heave tank at N = 100 (deltaStarSPH with the energy object, 20 k fluid particles, 76 steps).
-# Needs a quiet machine (wall times).
+# Needs a quiet machine (wall times); each run is made REPEAT times (default 3) and the fastest
+# kept, as a virtual machine's cores have slow spells of their own.
 #
 #   bench/parallel/scaling.sh > docs/results/scaling/measured.csv
 #   etc/python bench/parallel/plan.py docs/results/scaling/measured.csv > docs/results/scaling/plan.csv
@@ -21,14 +22,21 @@ echo "case,model,ranks,threads per rank,fluid particles,steps,wall time of the s
 base=""
 measure() {
     local name=$1 model=$2 c=$3 ranks=$4 threads=$5; shift 5
-    rm -rf "$c.run" && cp -r "$c" "$c.run"
-    if [ "$ranks" = 1 ]; then
-        OMP_NUM_THREADS=$threads "$bin/sphFoam" -case "$c.run" -noVTK -set model="$model" "$@" > "$c.run.log"
-    else
-        OMP_NUM_THREADS=$threads "$mpirun" -n "$ranks" --bind-to none "$bin/sphFoam" -parallel -case "$c.run" -noVTK \
-            -set model="$model" "$@" > "$c.run.log"
-    fi
-    local steps us wall fluid halo kb calls
+    local steps us wall fluid halo kb calls best="" k
+    for ((k = 0; k < ${REPEAT:-3}; ++k)); do
+        rm -rf "$c.try" && cp -r "$c" "$c.try"
+        if [ "$ranks" = 1 ]; then
+            OMP_NUM_THREADS=$threads "$bin/sphFoam" -case "$c.try" -noVTK -set model="$model" "$@" > "$c.try.log"
+        else
+            OMP_NUM_THREADS=$threads "$mpirun" -n "$ranks" --bind-to none "$bin/sphFoam" -parallel -case "$c.try" \
+                -noVTK -set model="$model" "$@" > "$c.try.log"
+        fi
+        wall=$("$root/etc/python" "$root/etc/plot/runSummary.py" "$c.try" wallTime)
+        if [ -z "$best" ] || awk -v a="$wall" -v b="$best" 'BEGIN { exit !(a < b) }'; then
+            best=$wall
+            rm -rf "$c.run" && mv "$c.try" "$c.run" && mv "$c.try.log" "$c.run.log"
+        fi
+    done
     read -r steps us wall fluid < <("$root/etc/python" "$root/etc/plot/runSummary.py" "$c.run" steps \
         usPerParticlePerStage wallTime fluidParticles | paste -sd' ')
     halo=$(awk '/^Parallel: .* halo copies at the end/ { gsub(/[(]/, ""); print $10 }' "$c.run.log")
