@@ -10,7 +10,6 @@
 #include "application/startState.hpp"
 #include "application/stopSignals.hpp"
 #include "application/writeSchedule.hpp"
-#include "parallel/rankErrors.hpp"
 #include "case/caseLock.hpp"
 #include "case/timeName.hpp"
 #include "core/error.hpp"
@@ -19,6 +18,7 @@
 #include "io/stagedFolder.hpp"
 #include "io/timeFolderWriter.hpp"
 #include "models/modelRegistry.hpp"
+#include "parallel/rankErrors.hpp"
 #include "time/diffusionStability.hpp"
 #include "time/timeStep.hpp"
 
@@ -156,7 +156,7 @@ int run(const CommandLine& cl, const CaseDirectory& caseDir, const RunDictionari
     const FluidProperties<D> fluid = readFluidProperties<D>(dicts.physical);
     const MotionSettings motion = readMotionSettings(dicts.motion);
 
-    refuseOversizedStart(start, schemes.hdx);
+    refuseOversizedStart(start, schemes.hdx, comm);
     StartState<D> state = readStartState<D>(start, comm);
     const StateInfo& info = state.info;
     const SolverSetup<D> setup =

@@ -56,20 +56,24 @@ int startDimension(const CaseDirectory& caseDir, const TimeFolder& start)
     return header.dimension;
 }
 
-void refuseOversizedStart(const TimeFolder& start, double hdx)
+void refuseOversizedStart(const TimeFolder& start, double hdx, const Communicator& comm)
 {
     const io::ParticleFileHeader header = io::readParticleFileHeader(start.path / "particles.h5");
-    const double particles = static_cast<double>(header.particles);
+    const double particles = static_cast<double>(header.particles) * comm.ranksOnThisNode() / comm.size();
     const double needed = particles * runBytesPerParticle(header.dimension, hdx);
     const double available = availableMemoryBytes();
     if (needed <= available) return;
     constexpr double GiB = 1024.0 * 1024.0 * 1024.0;
-    char text[400];
+    char share[120] = "";
+    if (comm.parallel())
+        std::snprintf(share, sizeof share, " (the share of the %d of %d ranks on this machine)", comm.ranksOnThisNode(),
+                      comm.size());
+    char text[600];
     std::snprintf(text, sizeof text,
-                  "%s/particles.h5: %.0f particles need about %.3g GiB to run (h/dx %g), more than the %.3g GiB this "
+                  "%s/particles.h5: %.0f particles%s need about %.3g GiB to run (h/dx %g), more than the %.3g GiB this "
                   "process may take (MemAvailable in /proc/meminfo, or ulimit -v when lower); a coarser dx "
-                  "(caseSetup) or a larger machine",
-                  start.name.c_str(), particles, needed / GiB, hdx, available / GiB);
+                  "(caseSetup), a larger machine or more of them (mpirun)",
+                  start.name.c_str(), particles, share, needed / GiB, hdx, available / GiB);
     throw Error(text);
 }
 

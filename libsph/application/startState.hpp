@@ -21,8 +21,9 @@ namespace sph {
 
 // Refuses, before anything is allocated, a start whose particles (counted in the file's header)
 // need more memory than the process may take (setup/initialState.hpp: runBytesPerParticle at
-// h/dx `hdx`, availableMemoryBytes): one sph::Error naming the file, the count and the sizes.
-void refuseOversizedStart(const TimeFolder& start, double hdx);
+// h/dx `hdx`, availableMemoryBytes): one sph::Error naming the file, the count and the sizes. In a
+// parallel run the machine holds its ranks' shares: ranksOnThisNode / size of the particles.
+void refuseOversizedStart(const TimeFolder& start, double hdx, const Communicator& comm = Communicator::serial());
 
 template <int D> struct StartState {
     StateInfo info;

@@ -56,6 +56,10 @@ Communicator::Communicator(bool world) : world_(world)
     if (!world_) return;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    MPI_Comm node;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node);
+    MPI_Comm_size(node, &nodeSize_);
+    MPI_Comm_free(&node);
 }
 
 Communicator Communicator::world()

@@ -22,6 +22,8 @@ public:
     [[nodiscard]] int rank() const { return rank_; }
     [[nodiscard]] int size() const { return size_; }
     [[nodiscard]] bool parallel() const { return size_ > 1; }
+    // The ranks that share this rank's machine (its memory), this one included.
+    [[nodiscard]] int ranksOnThisNode() const { return nodeSize_; }
 
     // Every rank's values, in rank order (each rank gives the same count).
     [[nodiscard]] std::vector<double> allGather(const std::vector<double>& values) const;
@@ -62,6 +64,7 @@ private:
     bool world_ = false;
     int rank_ = 0;
     int size_ = 1;
+    int nodeSize_ = 1;
 };
 
 // MPI_Init_thread ... MPI_Finalize around a `-parallel` run (funneled: OpenMP threads inside each
