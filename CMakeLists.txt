@@ -33,6 +33,11 @@ endif()
 add_compile_options(-fno-math-errno)
 if(SPH_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12.1-12.2 reports its own AVX-512 intrinsics (avx512fintrin.h, _mm512_undefined_*, which
+  # Eigen uses) as "may be used uninitialized" on machines with AVX-512: GCC bug 105593.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
