@@ -3,7 +3,8 @@
 # build"): wall time of the same runs, one thread, alternating the builds over two rounds (the
 # anchor dam break dx 0.005, deltaSPH, 41 steps; the heave tank N = 100, deltaStarSPH, 76 steps),
 # then the energy budget of a smooth flow (Taylor-Green, deltaStarSPH, t = 0.2) and of the violent
-# heave tank (N = 25, deltaStarSPH, t = 0.1) from both. Needs a quiet machine.
+# heave tank (N = 25, deltaStarSPH with the tutorial's settings, two periods, t = 0.3072) from both.
+# Needs a quiet machine.
 #
 #   cmake -S . -B build-native -DSPH_NATIVE=ON && cmake --build build-native -j2
 #   bench/native/compare.sh build/bin build-native/bin
@@ -36,7 +37,7 @@ for build in portable native; do
     bin=$portable; [ "$build" = native ] && bin=$native
     rm -rf "tg-$build" "h-$build" && cp -r tg "tg-$build" && cp -r heave25 "h-$build"
     "$bin/sphFoam" -case "tg-$build" -noVTK -set model=deltaStarSPH -set endTime=0.2 -set writeInterval=1 > /dev/null &
-    "$bin/sphFoam" -case "h-$build" -noVTK -set model=deltaStarSPH -set endTime=0.1 -set writeInterval=1 > /dev/null &
+    "$bin/sphFoam" -case "h-$build" -noVTK -set model=deltaStarSPH -set endTime=0.3072 -set writeInterval=1 > /dev/null &
     wait
 done
 "$root/etc/python" - <<'PY'
@@ -45,9 +46,9 @@ def last(case):
     f = case + "/postProcessing/energy/0/energy.dat"
     names = [l[2:].split() for l in open(f) if l.startswith("# time")][0]
     return dict(zip(names, np.loadtxt(f)[-1]))
-print("case,build,EK [J],Qomega [J],QN [J],QNresidual [J]")
-for case, label in (("tg", "Taylor-Green t = 0.2"), ("h", "heave tank N = 25 t = 0.1")):
+print("case,build,EK [J],WNF [J],QV [J],Qomega [J],QN [J],QNresidual [J]")
+for case, label in (("tg", "Taylor-Green t = 0.2"), ("h", "heave tank N = 25 t = 0.3072")):
     for build in ("portable", "native"):
         v = last(case + "-" + build)
-        print("%s,%s,%.12g,%.12g,%.12g,%.12g" % (label, build, v["EK"], v["Qomega"], v["QN"], v["QNresidual"]))
+        print("%s,%s,%s" % (label, build, ",".join("%.12g" % v[k] for k in ("EK", "WNF", "QV", "Qomega", "QN", "QNresidual"))))
 PY
