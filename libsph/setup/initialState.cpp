@@ -11,6 +11,7 @@
 #include <limits>
 #include <iomanip>
 #include <ostream>
+#include <random>
 #include <sstream>
 
 #include <sys/resource.h>
@@ -203,6 +204,13 @@ ParticleSet<D> buildInitialState(const SetupSettings<D>& setup, const FluidPrope
             return;   // the first region that contains a node owns it
         }
     });
+    if (setup.perturbation > 0.0) {
+        // In lattice order from the seed; 53 bits of each draw, so every library gives the same.
+        std::mt19937_64 draw(setup.perturbationSeed);
+        const double amplitude = setup.perturbation * setup.dx;
+        for (Vec<D>& r : set.position)
+            for (int a = 0; a < D; ++a) r[a] += amplitude * (2.0 * double(draw() >> 11) * 0x1.0p-53 - 1.0);
+    }
     summary.fluidParticles = set.size();
     summary.wallParticles = walls.size();
     if (set.size() == 0) throw Error(setup.file + ": the regions contain no lattice node: no fluid particles (check dx and the region sizes)");

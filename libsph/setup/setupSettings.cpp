@@ -7,7 +7,8 @@ namespace sph {
 
 const std::vector<std::string>& setupSettingsKeys()
 {
-    static const std::vector<std::string> keys{"dimension", "dx", "domain", "walls", "periodic", "regions"};
+    static const std::vector<std::string> keys{"dimension", "dx",      "domain",      "walls",
+                                               "periodic",  "regions", "perturbation"};
     return keys;
 }
 
@@ -157,6 +158,17 @@ template <int D> SetupSettings<D> readSetupSettings(const Dictionary& dict)
             regions.fail(r.line, "region '" + name + "' extends outside the domain");
     }
     if (s.regions.empty()) dict.fail(regions.line(), "'regions' is empty: no fluid to set up");
+    if (dict.found("perturbation")) {
+        const Dictionary& p = dict.subDict("perturbation");
+        p.checkKnownKeys({"amplitude", "seed"});
+        s.perturbation = p.get<double>("amplitude");
+        if (!(s.perturbation >= 0.0 && s.perturbation <= 0.1))
+            p.fail(p.entry("amplitude").line, "'amplitude' must be between 0 and 0.1 (a fraction of dx)");
+        const double seed = p.getOrDefault<double>("seed", 1.0);
+        if (!(seed >= 0.0 && seed == std::floor(seed) && seed < 9.0e15))
+            p.fail(p.entry("seed").line, "'seed' must be a whole number >= 0");
+        s.perturbationSeed = static_cast<std::uint64_t>(seed);
+    }
     return s;
 }
 

@@ -5,6 +5,7 @@
 #include "dictionary/dictionary.hpp"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,10 @@ template <int D> struct SetupSettings {
     int wallLayersSetting = 0;   // 0 = auto: enough for the kernel support 2h
     std::array<bool, D> periodic{};
     std::vector<RegionSpec<D>> regions;
+    // `perturbation { amplitude A; seed S; }`: every fluid particle moved from its lattice node by
+    // up to A dx along each axis (uniform, from S): one member of an ensemble of runs. 0: none.
+    double perturbation = 0.0;
+    std::uint64_t perturbationSeed = 1;
 };
 
 [[nodiscard]] const std::vector<std::string>& setupSettingsKeys();

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -179,4 +180,44 @@ TEST_CASE("the estimate from the dictionaries bounds the set-up, and absurd size
     REQUIRE_THROWS_WITH(sph::axisLattice(0.0, 1.0, 1e-100, 4), Catch::Contains("interior nodes along an axis"));
     REQUIRE_THROWS_WITH(sph::axisLattice(0.0, 1.0, 0.1, 2000000000), Catch::Contains("wall layers"));
     CHECK(sph::axisLattice(0.0, 1.0, 0.1, 2).coordinates.size() == 14);
+}
+
+TEST_CASE("a perturbation moves each fluid particle by at most amplitude x dx, the same for a seed", "[setup]")
+{
+    const std::string base = "dimension 2; dx 0.01; domain { min (0 0); max (0.2 0.1); } walls { layers auto; }"
+                             "regions { water { shape box; min (0 0); max (0.2 0.05); pressure hydrostatic; } }";
+    sph::SetupSummary summary;
+    const auto lattice = build<2>(base, water2D, 2.0, summary);
+    const auto one = build<2>(base + "perturbation { amplitude 1e-3; seed 1; }", water2D, 2.0, summary);
+    const auto again = build<2>(base + "perturbation { amplitude 1e-3; seed 1; }", water2D, 2.0, summary);
+    const auto two = build<2>(base + "perturbation { amplitude 1e-3; seed 2; }", water2D, 2.0, summary);
+    const auto none = build<2>(base + "perturbation { amplitude 0; }", water2D, 2.0, summary);
+    REQUIRE(one.size() == lattice.size());
+    double largest = 0.0, sum = 0.0;
+    std::size_t moved = 0, differ = 0;
+    for (std::size_t i = 0; i < lattice.size(); ++i) {
+        const sph::Vec<2> d = one.position[i] - lattice.position[i];
+        if (lattice.kind[i] == sph::Kind::wall) {
+            CHECK(d.isZero(0.0));   // walls stay on their lattice
+            continue;
+        }
+        largest = std::max(largest, d.cwiseAbs().maxCoeff());
+        sum += d[0] + d[1];
+        moved += !d.isZero(0.0);
+        differ += one.position[i] != two.position[i];
+        CHECK(one.velocity[i] == lattice.velocity[i]);
+        CHECK(one.density[i] == lattice.density[i]);
+    }
+    CHECK(largest <= 1e-3 * 0.01);
+    CHECK(largest > 0.9e-3 * 0.01);   // the draws fill the interval
+    CHECK(moved == summary.fluidParticles);
+    CHECK(differ == summary.fluidParticles);
+    // Centred draws: the sum of 2 n uniform draws in [-a, a] within four of its standard deviations.
+    CHECK(std::abs(sum) < 4.0 * 1e-5 * std::sqrt(2.0 * double(summary.fluidParticles) / 3.0));
+    CHECK(one.position == again.position);
+    CHECK(none.position == lattice.position);
+    CHECK_THROWS_WITH(build<2>(base + "perturbation { amplitude 0.5; }", water2D, 2.0, summary),
+                      Catch::Contains("system/caseSetupDict") && Catch::Contains("'amplitude' must be between 0 and 0.1"));
+    CHECK_THROWS_WITH(build<2>(base + "perturbation { amplitude 1e-3; seed 1.5; }", water2D, 2.0, summary),
+                      Catch::Contains("'seed' must be a whole number"));
 }
