@@ -65,6 +65,8 @@ wants stability && for c in heave2g damBreak damBreakInviscid rotatingPatch elli
 if wants heaveSloshing; then
     heave "N=12.5 ENDTIME=0.3072 FIG2TIME=0.3 DIM3=0 STUDY=$WORK/heave/study2T-N12.5"
     heave "N=12.5 ENDTIME=0.3072 FIG2TIME=0.3 DIM3=0 OPTIONS=1 MODELS=\"riemannSPH rhodSPH deltaStarSPH\" STUDY=$WORK/heave/options"
+    # The spread of one run: ten short runs, one at a time in its lane.
+    echo "mkdir -p $WORK/heave && AT_ONCE=1 bench/sloshing/ensemble.sh > $WORK/heave/ensemble.csv" >> "$jobs"
 fi
 
 if [ "${LIST:-0}" = 1 ]; then cat "$jobs"; exit 0; fi
@@ -111,6 +113,7 @@ if wants heaveSloshing; then
     cp "$h"/study/figures/fig*.png "$d/" && cp "$h/study/figures/study.csv" "$d/study.csv"
     (cat "$h/study2T-N12.5/figures/study.csv"; tail -q -n +2 "$h/study2T-N25/figures/study.csv" "$h/study2T-N50/figures/study.csv") > "$d/source.csv"
     cp "$h/options/figures/study.csv" "$d/options.csv"
+    cp "$h/ensemble.csv" "$d/ensemble.csv"
     "$py" bench/sloshing/plotConvergence.py "$d/convergence.png" "$d/source.csv"
 fi
 "$py" bench/results/renderTables.py

@@ -5,8 +5,8 @@
 # the tutorial's options left out, its write schedule and a write at 0.3 s), on the lattice (the
 # page's run) and from SEEDS (default 4) perturbed starts (caseSetupDict perturbation { amplitude
 # AMPLITUDE; seed k; }, default 1e-3: every fluid particle moved by up to 1e-3 dx). One thread per
-# run, two runs at a time. Prints a CSV of the integrals over dE, then the mean, standard deviation
-# and range per model.
+# run, AT_ONCE runs at a time (default 2). Prints a CSV of the integrals over dE, then the mean,
+# standard deviation and range per model.
 #
 #   bench/sloshing/ensemble.sh > docs/results/heaveSloshing/ensemble.csv
 set -euo pipefail
@@ -29,8 +29,9 @@ for model in $MODELS; do
         runs+=("$c|$model|$cfl")
     done
 done
-for ((k = 0; k < ${#runs[@]}; k += 2)); do
-    for r in "${runs[@]:k:2}"; do
+atOnce=${AT_ONCE:-2}
+for ((k = 0; k < ${#runs[@]}; k += atOnce)); do
+    for r in "${runs[@]:k:atOnce}"; do
         IFS='|' read -r c model cfl <<< "$r"
         "$bin/sphFoam" -case "$c" -noVTK -set model="$model" -set cfl="$cfl" -set endTime=0.3072 \
             -set "writeTimes=(0.3)" > "$c/log.sphFoam" &
