@@ -6,15 +6,6 @@
 
 namespace sph::io {
 
-bool collectiveFilesAvailable()
-{
-#ifdef H5_HAVE_PARALLEL
-    return true;
-#else
-    return false;
-#endif
-}
-
 Hid collectiveFileAccess()
 {
 #ifdef H5_HAVE_PARALLEL

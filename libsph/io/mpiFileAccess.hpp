@@ -7,8 +7,6 @@
 
 namespace sph::io {
 
-// False in a build without MPI (serial HDF5).
-[[nodiscard]] bool collectiveFilesAvailable();
 // File access through MPI-IO on every rank of the job; throws sph::Error when unavailable.
 [[nodiscard]] Hid collectiveFileAccess();
 // A transfer property list of collective reads and writes.

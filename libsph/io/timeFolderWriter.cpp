@@ -37,9 +37,7 @@ void writeTimeFolder(const Communicator& comm, const CaseDirectory& caseDir, con
 {
     const fs::path folder = caseDir.timeFolder(info.time);
     const fs::path staging = stagingFolder(folder);
-    onFirstRank(comm, [&] {
-        if (beginStagedFolder(folder) != staging) throw Error(folder.string() + ": staged elsewhere than expected");
-    });
+    onFirstRank(comm, [&] { static_cast<void>(beginStagedFolder(folder)); });   // makes `staging`
     try {
         onFirstRank(comm, [&] {
             if (all) writeParticlesVtp<D>(staging / "particles.vtp", *all, info.time);
