@@ -34,11 +34,11 @@ public:
     // model's terms as energy parts (stage/energyRole.hpp), whose rates add up to rates().
     [[nodiscard]] virtual std::vector<EnergyPart> energyParts() const = 0;
     // out (resized to energyParts().size(), each to f.size) gets each part's rates, fluid
-    // particles only, from one neighbour pass with the same stage fields as rates().
+    // particles only: those of ratesWithParts, with the same stage fields as rates().
     virtual void partRates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                            const WendlandC2<D>& kernel, std::vector<Rates<D>>& out) const = 0;
-    // rates() and partRates() from one neighbour pass, each bit for bit as on its own (the
-    // solver's stage when an observer wants the parts: the energy budget does not walk again).
+    // rates() (bit for bit) and each part's rates from one neighbour pass (the solver's stage
+    // when an observer wants the parts: the energy budget does not walk again, and changes no run).
     virtual void ratesWithParts(const StageFields<D>& f, const std::vector<Vec<D>>& positions,
                                 const CellList<D>& cells, const WendlandC2<D>& kernel, Rates<D>& out,
                                 std::vector<Rates<D>>& parts) const = 0;
@@ -79,7 +79,7 @@ public:
     void rates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                const WendlandC2<D>& kernel, Rates<D>& out) const override
     {
-        foldPairs<D, false>(terms_, f, positions, cells, kernel, &out, std::index_sequence_for<Terms...>{});
+        foldPairs<D>(terms_, f, positions, cells, kernel, out, std::index_sequence_for<Terms...>{});
     }
 
     [[nodiscard]] std::vector<EnergyPart> energyParts() const override
@@ -90,11 +90,9 @@ public:
     void partRates(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,
                    const WendlandC2<D>& kernel, std::vector<Rates<D>>& out) const override
     {
-        out.resize(std::tuple_size_v<Parts>);
-        for (Rates<D>& r : out)
-            if (r.dudt.size() != f.size) r.resize(f.size);
-        foldPairs<D, true>(parts_, f, positions, cells, kernel, out.data(),
-                           std::make_index_sequence<std::tuple_size_v<Parts>>{});
+        Rates<D> rates;
+        rates.resize(f.size);
+        ratesWithParts(f, positions, cells, kernel, rates, out);
     }
 
     void ratesWithParts(const StageFields<D>& f, const std::vector<Vec<D>>& positions, const CellList<D>& cells,

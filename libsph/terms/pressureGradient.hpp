@@ -100,6 +100,24 @@ public:
     }
 };
 
+// The conservative part of the hybrid gradient, -<grad p>^C_i / rho_i for every particle, from the
+// hybrid pair's own sum: sum_j (p_i + p_j) (V_j grad W) (the order of the products differs from
+// ConservativePressureGradient's: the two agree to round-off). Not a term of any model: the energy
+// part of HybridPressureGradient whose power the centred continuity cancels.
+template <int D> class HybridConservativePart : public HybridPressurePair<D> {
+public:
+    using typename HybridPressurePair<D>::Sum;
+    static constexpr EnergyRole energyRole = EnergyRole::exchange;
+    static constexpr const char* energyName = "pressureGradient";
+
+    explicit HybridConservativePart(bool restoring = false) : HybridPressurePair<D>(restoring) {}
+
+    void finish(const StageFields<D>& f, std::size_t i, const Sum& s, Rates<D>& out) const
+    {
+        out.dudt[i] -= s.sum / f.density[i];
+    }
+};
+
 // Hybrid <grad p>*_i (seed Eq. 3): renormalised for inner particles with Gamma_i >= 0.95,
 // conservative otherwise. Both sums are gathered (HybridPressurePair; one vector add more per
 // pair); the choice is one per particle, in finish.
@@ -128,10 +146,12 @@ public:
         out.dudt[i] -= gradient / f.density[i];
     }
     // Energy parts (stage/energyRole.hpp): the conservative gradient, whose power the centred
-    // continuity cancels, and the correction of the inner particles.
-    [[nodiscard]] std::tuple<ConservativePressureGradient<D>, HybridPressureCorrection<D>> energyParts() const
+    // continuity cancels, and the correction of the inner particles. Both are finished from this
+    // term's own sums (partsShareSums: the pair loop sums nothing more for them).
+    static constexpr bool partsShareSums = true;
+    [[nodiscard]] std::tuple<HybridConservativePart<D>, HybridPressureCorrection<D>> energyParts() const
     {
-        return {ConservativePressureGradient<D>{}, HybridPressureCorrection<D>(this->restoring_)};
+        return {HybridConservativePart<D>(this->restoring_), HybridPressureCorrection<D>(this->restoring_)};
     }
 };
 

@@ -78,6 +78,9 @@ public:
         out.dudt[i] += (factor_ / f.density[i]) * s.force;
     }
 
+    // The eddy part is the remainder (the pair loop sums the laminar part only): the term's
+    // rates less the laminar part's, which is SubGridViscousForce's sum to round-off.
+    static constexpr bool lastPartIsRemainder = true;
     [[nodiscard]] std::tuple<LaminarViscousForce<D>, SubGridViscousForce<D>> energyParts() const
     {
         return {LaminarViscousForce<D>(nu_, rho0_), SubGridViscousForce<D>(rho0_)};
