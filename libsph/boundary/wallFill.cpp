@@ -41,16 +41,17 @@ template <int D>
 FluidSums<D> fluidSums(const ParticleSet<D>& set, const CellList<D>& cells, const WendlandC2<D>& kernel, std::size_t w)
 {
     const double support2 = kernel.supportSquared();
-    FluidSums<D> s;
-    cells.forEachNeighbour(w, set.position, [&](std::size_t f, const Vec<D>& rwf, double r2) {
-        if (r2 >= support2 || set.kind[f] != Kind::fluid) return;
-        const double W = kernel.value(std::sqrt(r2));
-        s.W += W;
-        s.pW += set.pressure[f] * W;
-        s.rhoRW += (set.density[f] * W) * rwf;
-        s.uW += W * set.velocity[f];
-    });
-    return s;
+    return cells.foldNeighbours(w, set.position, FluidSums<D>{},
+                                [kind = set.kind.data(), pressure = set.pressure.data(), density = set.density.data(),
+                                 velocity = set.velocity.data(), support2,
+                                 kernel](FluidSums<D>& s, std::size_t f, const Vec<D>& rwf, double r2) {
+                                    if (r2 >= support2 || kind[f] != Kind::fluid) return;
+                                    const double W = kernel.value(std::sqrt(r2));
+                                    s.W += W;
+                                    s.pW += pressure[f] * W;
+                                    s.rhoRW += (density[f] * W) * rwf;
+                                    s.uW += W * velocity[f];
+                                });
 }
 
 } // namespace

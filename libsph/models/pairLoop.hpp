@@ -34,7 +34,7 @@ public:
     }
 
 private:
-    const WendlandC2<D>& kernel_;
+    WendlandC2<D> kernel_;   // a copy: its constants stay in the walk's registers
     double support2_, eta2_;
 };
 
@@ -49,12 +49,13 @@ void foldPairs(const std::tuple<Terms...>& terms, const StageFields<D>& f, const
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
         if (f.kind[i] != Kind::fluid) continue;
-        std::tuple<typename Terms::Sum...> sums{};
-        cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
-            PairGeometry<D> g;
-            if (!geometry.pair(i, j, rij, r2, g)) return;
-            (std::get<I>(terms).pair(f, i, g, std::get<I>(sums)), ...);
-        });
+        using Sums = std::tuple<typename Terms::Sum...>;
+        const Sums sums = cells.foldNeighbours(
+            i, positions, Sums{}, [i, f, geometry, terms](Sums& s, std::size_t j, const Vec<D>& rij, double r2) {
+                PairGeometry<D> g;
+                if (!geometry.pair(i, j, rij, r2, g)) return;
+                (std::get<I>(terms).pair(f, i, g, std::get<I>(s)), ...);
+            });
         out.dudt[i].setZero();
         out.drhodt[i] = 0.0;
         (std::get<I>(terms).finish(f, i, std::get<I>(sums), out), ...);
@@ -151,20 +152,23 @@ void foldPairsWithParts(const std::tuple<Terms...>& terms, const Parts& parts, c
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
         if (f.kind[i] != Kind::fluid) continue;
-        std::tuple<typename Terms::Sum...> sums{};
-        typename SumsOfTuple<Parts>::type partSums{};   // used by the split terms' parts only
-        cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
-            PairGeometry<D> g;
-            if (!geometry.pair(i, j, rij, r2, g)) return;
-            (std::get<I>(terms).pair(f, i, g, std::get<I>(sums)), ...);
-            (
-                [&] {
-                    if constexpr (splitsIntoParts<Terms> && !sharesSums<Terms>)
-                        pairOfParts<D, firstPartOf<Terms...>(I)>(parts, f, i, g, partSums,
-                                                                 std::make_index_sequence<summedPartsOf<Terms>>{});
-                }(),
-                ...);
-        });
+        // The terms' sums and the split terms' parts' sums (the other parts' are not used).
+        using Both = std::pair<std::tuple<typename Terms::Sum...>, typename SumsOfTuple<Parts>::type>;
+        const Both both = cells.foldNeighbours(
+            i, positions, Both{}, [i, f, geometry, terms, parts](Both& s, std::size_t j, const Vec<D>& rij, double r2) {
+                PairGeometry<D> g;
+                if (!geometry.pair(i, j, rij, r2, g)) return;
+                (std::get<I>(terms).pair(f, i, g, std::get<I>(s.first)), ...);
+                (
+                    [&] {
+                        if constexpr (splitsIntoParts<Terms> && !sharesSums<Terms>)
+                            pairOfParts<D, firstPartOf<Terms...>(I)>(parts, f, i, g, s.second,
+                                                                     std::make_index_sequence<summedPartsOf<Terms>>{});
+                    }(),
+                    ...);
+            });
+        const auto& sums = both.first;
+        const auto& partSums = both.second;
         out.dudt[i].setZero();
         out.drhodt[i] = 0.0;
         (std::get<I>(terms).finish(f, i, std::get<I>(sums), out), ...);

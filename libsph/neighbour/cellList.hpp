@@ -112,6 +112,28 @@ template <int D> class CellList {
         walk(i, positions, index, shift, begin, end, f);
     }
 
+    // forEachNeighbour as a fold: f(acc, j, rij, r2) for the same pairs in the same order, from
+    // `acc`; returns the result. The sums live in the walk's own frame, where the compiler keeps
+    // them in registers (a sum reached through the caller's frame is loaded and stored at every
+    // pair, and so is everything the compiler cannot prove it does not alias).
+    template <class Acc, class F>
+    [[nodiscard]] Acc foldNeighbours(std::size_t i, const std::vector<Vec<D>>& positions, const Acc& acc, F&& f) const
+    {
+        assert(positions.size() == sortedCell_.size() && i < positions.size());
+        const std::uint32_t* index = listIndex_.data();
+        const std::uint8_t* shift = listShift_.empty() ? nullptr : listShift_.data();
+        std::size_t begin = 0, end = 0;
+        if (listed_) {
+            begin = listStart_[i];
+            end = listStart_[i + 1];
+        } else {
+            end = gatherHits(i, positions, index, shift);
+        }
+        Acc result;
+        walkFold(i, positions, index, shift, begin, end, acc, result, f);
+        return result;
+    }
+
     // The candidate list (a Verlet list over these cells): for every particle, the candidates the
     // cell scan visits within support * (1 + skin) of the positions given, in the scan's order.
     // forEachNeighbour then walks that list with the same support test, so it calls f for the same
@@ -388,6 +410,27 @@ template <int D> class CellList {
             const double r2 = d.squaredNorm();
             if (r2 < s2) f(j, d, r2);
         }
+    }
+
+    // walk() as a fold (foldNeighbours): the sums in a local, copied out once.
+    template <class Acc, class F>
+    [[gnu::noinline, gnu::flatten]] void walkFold(std::size_t i, const std::vector<Vec<D>>& positions,
+                                                const std::uint32_t* index, const std::uint8_t* shift,
+                                                std::size_t begin, std::size_t end, const Acc& init, Acc& result,
+                                                F& f) const
+    {
+        const Vec<D>* p = positions.data();
+        const double s2 = support2_;
+        const Vec<D> xi = positions[i];
+        Acc acc = init;
+        F local = f;   // what f captures, in this frame too
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t j = index[k];
+            const Vec<D> d = Vec<D>(xi + shiftVector_[shift ? shift[k] : 0u]) - p[j];
+            const double r2 = d.squaredNorm();
+            if (r2 < s2) local(acc, j, d, r2);
+        }
+        result = acc;
     }
 
     // Without a candidate list: the cell scan's hits of particle i (r < support), in the scan's

@@ -53,6 +53,13 @@ bool umbrellaCovered(std::size_t i, const Vec<D>& n, const StageFields<D>& f,
     return covered;
 }
 
+// The sums of pass 1 for one particle.
+template <int D> struct Sums {
+    Mat<D> M = Mat<D>::Zero();
+    Vec<D> sumGradW = Vec<D>::Zero();
+    double gamma = 0.0;
+};
+
 } // namespace
 
 template <int D>
@@ -87,19 +94,21 @@ void detectFreeSurface(const StageFields<D>& f, const std::vector<Vec<D>>& posit
             out.gamma[i] = 1.0;
             continue;
         }
-        Mat<D> M = Mat<D>::Zero();
-        Vec<D> sumGradW = Vec<D>::Zero();
-        double gamma = 0.0;
         // j = i is kept: it adds W(0) V_i to Gamma and nothing to M or the gradient sum (r_ii = 0).
-        cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
-            if (r2 >= support2) return;
-            const double r = std::sqrt(r2);
-            const double vj = f.volume[j];
-            gamma += kernel.value(r) * vj;
-            const Vec<D> gradWV = (vj * kernel.gradientFactor(r)) * rij;
-            sumGradW += gradWV;
-            M.noalias() -= gradWV * rij.transpose(); // (x_j - x_i) = -r_ij, section 2
-        });
+        const Sums<D> sums = cells.foldNeighbours(
+            i, positions, Sums<D>{},
+            [volume = f.volume, support2, kernel](Sums<D>& s, std::size_t j, const Vec<D>& rij, double r2) {
+                if (r2 >= support2) return;
+                const double r = std::sqrt(r2);
+                const double vj = volume[j];
+                s.gamma += kernel.value(r) * vj;
+                const Vec<D> gradWV = (vj * kernel.gradientFactor(r)) * rij;
+                s.sumGradW += gradWV;
+                s.M.noalias() -= gradWV * rij.transpose(); // (x_j - x_i) = -r_ij, section 2
+            });
+        const Mat<D>& M = sums.M;
+        const Vec<D>& sumGradW = sums.sumGradW;
+        const double gamma = sums.gamma;
         const double lambda = minEigenvalue<D>(M);
         const Vec<D> nu = -(L[i] * sumGradW); // section 6 step 2: points outward
         const double norm = nu.norm();

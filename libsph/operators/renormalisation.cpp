@@ -17,6 +17,15 @@ template <int D> Mat<D> inverseOrIdentity(const Mat<D>& M)
                                                                                   : Mat<D>::Identity();
 }
 
+// The sums of one particle in renormalisationPass.
+template <int D> struct Sums {
+    Mat<D> M = Mat<D>::Zero();
+    Vec<D> rho = Vec<D>::Zero();
+    Mat<D> u = Mat<D>::Zero();
+    Vec<D> shift = Vec<D>::Zero();
+    double wallGamma = 0.0;
+};
+
 // One neighbour pass: M_i and, as asked, the raw sums of the density gradient
 // sum_j (rho_j - rho_i) grad_i W_ij V_j and of the velocity gradient
 // sum_j (u_j - u_i) (grad_i W_ij V_j)^T (walls with their ghost velocity, boundary/wallVelocity.hpp), then L applied;
@@ -35,6 +44,7 @@ void renormalisationPass(const StageFields<D>& f, const std::vector<Vec<D>>& pos
     }
     const auto n = static_cast<std::ptrdiff_t>(f.size);
     const double support2 = kernel.supportSquared();
+    const ShiftWeight weight = withShift ? *shiftWeight : ShiftWeight{};
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         const auto i = static_cast<std::size_t>(k);
@@ -48,22 +58,25 @@ void renormalisationPass(const StageFields<D>& f, const std::vector<Vec<D>>& pos
             }
             continue;
         }
-        Mat<D> M = Mat<D>::Zero();
-        Vec<D> rhoSum = Vec<D>::Zero();
-        Mat<D> uSum = Mat<D>::Zero();
-        Vec<D> shiftSum = Vec<D>::Zero();
-        double wallGamma = 0.0;
-        cells.forEachNeighbour(i, positions, [&](std::size_t j, const Vec<D>& rij, double r2) {
-            if (r2 >= support2 || j == i) return;
-            const double r = std::sqrt(r2);
-            const double gradientFactor = kernel.gradientFactor(r);
-            const Vec<D> gradWV = (f.volume[j] * gradientFactor) * rij;
-            if constexpr (withShift) addShiftPair<D>(f, j, rij, kernel.value(r), gradientFactor, *shiftWeight, shiftSum, wallGamma);
-            M.noalias() -= gradWV * rij.transpose();   // (x_j - x_i) = -r_ij
-            if constexpr (withDensity) rhoSum += (f.density[j] - f.density[i]) * gradWV;
-            if constexpr (withVelocity)
-                uSum.noalias() += (f.viscousVelocity[j] - f.viscousVelocity[i]) * gradWV.transpose();
-        });
+        const Sums<D> sums = cells.foldNeighbours(
+            i, positions, Sums<D>{},
+            [i, f, support2, kernel, weight](Sums<D>& s, std::size_t j, const Vec<D>& rij, double r2) {
+                if (r2 >= support2 || j == i) return;
+                const double r = std::sqrt(r2);
+                const double gradientFactor = kernel.gradientFactor(r);
+                const Vec<D> gradWV = (f.volume[j] * gradientFactor) * rij;
+                if constexpr (withShift)
+                    addShiftPair<D>(f, j, rij, kernel.value(r), gradientFactor, weight, s.shift, s.wallGamma);
+                s.M.noalias() -= gradWV * rij.transpose();   // (x_j - x_i) = -r_ij
+                if constexpr (withDensity) s.rho += (f.density[j] - f.density[i]) * gradWV;
+                if constexpr (withVelocity)
+                    s.u.noalias() += (f.viscousVelocity[j] - f.viscousVelocity[i]) * gradWV.transpose();
+            });
+        const Mat<D>& M = sums.M;
+        const Vec<D>& rhoSum = sums.rho;
+        const Mat<D>& uSum = sums.u;
+        const Vec<D>& shiftSum = sums.shift;
+        const double wallGamma = sums.wallGamma;
         L[i] = inverseOrIdentity<D>(M);
         if constexpr (withDensity) (*densityGradient)[i] = L[i] * rhoSum;
         if constexpr (withVelocity) (*velocityGradient)[i] = uSum * L[i].transpose();

@@ -19,6 +19,7 @@ namespace sph {
 // setting) by repeated squaring: std::pow was a tenth of a deltaStarSPH step.
 class ShiftWeight {
 public:
+    ShiftWeight() = default;   // 1 + 0 (W/W(dx))^0: no shift weight
     template <int D>
     ShiftWeight(const ShiftingSettings& s, const WendlandC2<D>& kernel, double dx)
         : R_(s.R), n_(s.n), inverseWdx_(1.0 / kernel.value(dx)),
@@ -39,9 +40,9 @@ private:
             if (n & 1u) result *= x;
         return result;
     }
-    double R_, n_, inverseWdx_;
-    bool whole_;
-    unsigned exponent_;
+    double R_ = 0.0, n_ = 0.0, inverseWdx_ = 0.0;
+    bool whole_ = true;
+    unsigned exponent_ = 0;
 };
 
 // The neighbour sums of the shift of every fluid particle: sum_j [1 + R (W_ij/W(dx))^n] grad_i W_ij V_j
