@@ -113,9 +113,11 @@ template <int D> class CellList {
     }
 
     // forEachNeighbour as a fold: f(acc, j, rij, r2) for the same pairs in the same order, from
-    // `acc`; returns the result. The sums live in the walk's own frame, where the compiler keeps
-    // them in registers (a sum reached through the caller's frame is loaded and stored at every
-    // pair, and so is everything the compiler cannot prove it does not alias).
+    // `acc`; returns the result. In 2D the sums live in the walk's own frame, where the compiler
+    // keeps them in registers (a sum reached through the caller's frame is loaded and stored at
+    // every pair, and so is everything the compiler cannot prove it does not alias). In 3D the
+    // walk adds into sums of this frame by reference, as forEachNeighbour: held in the walk, the
+    // Vec<3> sums (two SSE2 lanes and one) ran the 3D dam break 6-8 % slower.
     template <class Acc, class F>
     [[nodiscard]] Acc foldNeighbours(std::size_t i, const std::vector<Vec<D>>& positions, const Acc& acc, F&& f) const
     {
@@ -129,9 +131,16 @@ template <int D> class CellList {
         } else {
             end = gatherHits(i, positions, index, shift);
         }
-        Acc result;
-        walkFold(i, positions, index, shift, begin, end, acc, result, f);
-        return result;
+        if constexpr (D == 3) {
+            Acc sums = acc;
+            auto add = [&](std::size_t j, const Vec<D>& d, double r2) { f(sums, j, d, r2); };
+            walk(i, positions, index, shift, begin, end, add);
+            return sums;
+        } else {
+            Acc result;
+            walkFold(i, positions, index, shift, begin, end, acc, result, f);
+            return result;
+        }
     }
 
     // The candidate list (a Verlet list over these cells): for every particle, the candidates the
