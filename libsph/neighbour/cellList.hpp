@@ -97,19 +97,10 @@ template <int D> class CellList {
     // (rij = 0). rij = r_i - r_j + periodic shift. `positions` is the sorted set's position array.
     template <class F> void forEachNeighbour(std::size_t i, const std::vector<Vec<D>>& positions, F&& f) const
     {
-        assert(positions.size() == sortedCell_.size() && i < positions.size());
         // One loop calls f (so that the compiler inlines it once): over the recorded candidates,
         // or over the cell scan's hits gathered first.
-        const std::uint32_t* index = listIndex_.data();
-        const std::uint8_t* shift = listShift_.empty() ? nullptr : listShift_.data();
-        std::size_t begin = 0, end = 0;
-        if (listed_) {
-            begin = listStart_[i];
-            end = listStart_[i + 1];
-        } else {
-            end = gatherHits(i, positions, index, shift);
-        }
-        walk(i, positions, index, shift, begin, end, f);
+        const Candidates c = candidatesOf(i, positions);
+        walk(i, positions, c.index, c.shift, c.begin, c.end, f);
     }
 
     // forEachNeighbour as a fold: f(acc, j, rij, r2) for the same pairs in the same order, from
@@ -121,24 +112,15 @@ template <int D> class CellList {
     template <class Acc, class F>
     [[nodiscard]] Acc foldNeighbours(std::size_t i, const std::vector<Vec<D>>& positions, const Acc& acc, F&& f) const
     {
-        assert(positions.size() == sortedCell_.size() && i < positions.size());
-        const std::uint32_t* index = listIndex_.data();
-        const std::uint8_t* shift = listShift_.empty() ? nullptr : listShift_.data();
-        std::size_t begin = 0, end = 0;
-        if (listed_) {
-            begin = listStart_[i];
-            end = listStart_[i + 1];
-        } else {
-            end = gatherHits(i, positions, index, shift);
-        }
+        const Candidates c = candidatesOf(i, positions);
         if constexpr (D == 3) {
             Acc sums = acc;
             auto add = [&](std::size_t j, const Vec<D>& d, double r2) { f(sums, j, d, r2); };
-            walk(i, positions, index, shift, begin, end, add);
+            walk(i, positions, c.index, c.shift, c.begin, c.end, add);
             return sums;
         } else {
             Acc result;
-            walkFold(i, positions, index, shift, begin, end, acc, result, f);
+            walkFold(i, positions, c.index, c.shift, c.begin, c.end, acc, result, f);
             return result;
         }
     }
@@ -419,6 +401,26 @@ template <int D> class CellList {
             const double r2 = d.squaredNorm();
             if (r2 < s2) f(j, d, r2);
         }
+    }
+
+    // The candidates [begin, end) of `index` (and their periodic codes, or none) that a walk of
+    // particle i visits: the recorded list's, or the cell scan's hits gathered first.
+    struct Candidates {
+        const std::uint32_t* index;
+        const std::uint8_t* shift;
+        std::size_t begin, end;
+    };
+    [[nodiscard]] Candidates candidatesOf(std::size_t i, const std::vector<Vec<D>>& positions) const
+    {
+        assert(positions.size() == sortedCell_.size() && i < positions.size());
+        Candidates c{listIndex_.data(), listShift_.empty() ? nullptr : listShift_.data(), 0, 0};
+        if (listed_) {
+            c.begin = listStart_[i];
+            c.end = listStart_[i + 1];
+        } else {
+            c.end = gatherHits(i, positions, c.index, c.shift);
+        }
+        return c;
     }
 
     // walk() as a fold (foldNeighbours): the sums in a local, copied out once.

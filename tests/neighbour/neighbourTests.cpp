@@ -279,6 +279,38 @@ template <int D> std::vector<std::tuple<std::size_t, std::size_t, Vec<D>, double
     return out;
 }
 
+// The same through foldNeighbours, the calls gathered in its accumulator.
+template <int D> std::vector<std::tuple<std::size_t, std::size_t, Vec<D>, double>> folds(const CellList<D>& cells,
+                                                                                          const std::vector<Vec<D>>& x)
+{
+    using Calls = std::vector<std::tuple<std::size_t, std::size_t, Vec<D>, double>>;
+    Calls out;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const Calls mine = cells.foldNeighbours(i, x, Calls{}, [i](Calls& s, std::size_t j, const Vec<D>& rij, double r2) {
+            s.emplace_back(i, j, rij, r2);
+        });
+        out.insert(out.end(), mine.begin(), mine.end());
+    }
+    return out;
+}
+
+// How many calls of a and b differ in a bit (or in number).
+template <int D>
+std::size_t differing(const std::vector<std::tuple<std::size_t, std::size_t, Vec<D>, double>>& a,
+                      const std::vector<std::tuple<std::size_t, std::size_t, Vec<D>, double>>& b)
+{
+    if (a.size() != b.size()) return std::max(a.size(), b.size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        const auto& [i1, j1, r1, q1] = a[k];
+        const auto& [i2, j2, r2, q2] = b[k];
+        bool same = i1 == i2 && j1 == j2 && std::memcmp(&q1, &q2, sizeof(double)) == 0;
+        for (int c = 0; c < D; ++c) same = same && std::memcmp(&r1[c], &r2[c], sizeof(double)) == 0;
+        differ += !same;
+    }
+    return differ;
+}
+
 // The candidate list calls f exactly as the cell scan does (same pairs, order, rij and r2 bits)
 // after every particle has moved by up to `move` (in units of the support) from the build.
 template <int D>
@@ -303,23 +335,19 @@ void compareCandidates(const Vec<D>& lo, const Vec<D>& hi, double support, const
     CHECK(cells.keepCandidates(x) == expectRecord);
     CHECK(cells.candidatesRecorded());
     const auto listed = calls(cells, x);
+    const auto listedFolds = folds(cells, x);
     cells.dropCandidates();
     const auto scanned = calls(cells, x);
-    REQUIRE(listed.size() == scanned.size());
-    std::size_t differ = 0;
-    for (std::size_t k = 0; k < listed.size(); ++k) {
-        const auto& [i1, j1, r1, q1] = listed[k];
-        const auto& [i2, j2, r2, q2] = scanned[k];
-        bool same = i1 == i2 && j1 == j2 && std::memcmp(&q1, &q2, sizeof(double)) == 0;
-        for (int a = 0; a < D; ++a) same = same && std::memcmp(&r1[a], &r2[a], sizeof(double)) == 0;
-        differ += !same;
-    }
-    CHECK(differ == 0);
+    REQUIRE(!listed.empty());
+    CHECK(differing<D>(listed, scanned) == 0);
+    // foldNeighbours: the same calls, over the list and over the cell scan
+    CHECK(differing<D>(listedFolds, listed) == 0);
+    CHECK(differing<D>(folds(cells, x), scanned) == 0);
 }
 
 } // namespace
 
-TEST_CASE("Cell list: the candidate list visits the cell scan's pairs bit for bit", "[neighbour]")
+TEST_CASE("Cell list: the candidate list and foldNeighbours visit the cell scan's pairs bit for bit", "[neighbour]")
 {
     for (const double move : {0.0, 0.02, 0.049}) {   // within skin / 2: the list recorded at the build holds
         compareCandidates<2>(Vec<2>(-0.3, 0.2), Vec<2>(1.7, 0.9), 0.11, {false, false}, move, false, 21);
