@@ -27,7 +27,7 @@ public:
     {
         if (r2 >= support2_ || j == i) return false;
         const double r = std::sqrt(r2);
-        g = PairGeometry<D>{j, rij, r2, kernel_.gradientFactor(r) * rij, 0.0, 0.0};
+        g = PairGeometry<D>{j, rij, r2, r, kernel_.gradientFactor(r) * rij, 0.0, 0.0};
         if constexpr (has(needs, Needs::kernelValue)) g.w = kernel_.value(r);
         if constexpr (has(needs, Needs::inverseDistance)) g.invR2 = 1.0 / (r2 + eta2_);
         return true;

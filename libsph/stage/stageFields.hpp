@@ -66,6 +66,7 @@ template <int D> struct PairGeometry {
     std::size_t j;
     Vec<D> rij;
     double r2;
+    double r;          // |r_ij| = sqrt(r2)
     Vec<D> gradW;
     double w;          // W_ij, only filled when a term needs it (Needs::kernelValue)
     double invR2;      // 1 / (r^2 + eta^2), eta^2 = 0.01 h^2 keeping coincident particles finite

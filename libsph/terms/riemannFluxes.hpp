@@ -98,7 +98,7 @@ public:
     void pair(const StageFields<D>& f, std::size_t i, const PairGeometry<D>& g, Sum& s) const
     {
         const std::size_t j = g.j;
-        const Vec<D> e = g.rij / -std::sqrt(g.r2);   // from i to j
+        const Vec<D> e = g.rij / -g.r;   // from i to j
         const double d = (f.velocity[j] - f.velocity[i]).dot(e);   // U_R - U_L of the particles
         double jump = d;
         if constexpr (Limiter::reconstructs) {

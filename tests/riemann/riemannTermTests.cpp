@@ -120,7 +120,7 @@ TEST_CASE("centred parts + Theta^rho and Theta^u give the star-state fluxes of o
     const Vec<2> rij = set.position[0] - set.position[1];
     const double r = rij.norm();
     REQUIRE(r < kernel.support());
-    const sph::PairGeometry<2> g{1, rij, r * r, kernel.gradient(rij, r), 0.0, 0.0};
+    const sph::PairGeometry<2> g{1, rij, r * r, r, kernel.gradient(rij, r), 0.0, 0.0};
 
     sph::Rates<2> out;
     out.resize(2);
